@@ -1,0 +1,16 @@
+//! `AuvCmgPlant`: a REMUS-class AUV in 6 DOF with hydrodynamics, restoring moments,
+//! disturbances and an internal pyramid cluster of four single-gimbal control moment
+//! gyros, as an FMI 2.0 Co-Simulation FMU.
+//!
+//! - [`physics`]: the equations of MODEL.md section 1, free of FMI.
+//! - [`variables`]: the variable table, the one source of truth of the model description.
+//! - [`Plant`]: the glue that makes it an [`fmu_runtime::Model`]; the C ABI is exported by
+//!   [`fmu_runtime::export_fmi2!`].
+
+pub mod model;
+pub mod physics;
+pub mod variables;
+
+pub use model::Plant;
+
+fmu_runtime::export_fmi2!(Plant);

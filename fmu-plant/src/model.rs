@@ -1,0 +1,227 @@
+//! The plant as an FMI model: the glue between the variable table and [`crate::physics`].
+
+use fmu_runtime::vars::{DefaultExperiment, ModelInfo, Variable};
+use fmu_runtime::Model;
+
+use crate::physics::{self, Inputs, NX, Params};
+use crate::variables::{self as v, VARIABLES};
+
+/// The AUV + CMG plant: its 17 states. Everything else lives in the runtime's values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plant {
+    x: [f64; NX],
+}
+
+/// Names of the 17 states, for error messages.
+pub const STATE_NAMES: [&str; NX] = [
+    "eta1[1]", "eta1[2]", "eta1[3]", "q[1]", "q[2]", "q[3]", "q[4]", "nu1[1]", "nu1[2]", "nu1[3]", "nu2[1]", "nu2[2]",
+    "nu2[3]", "delta[1]", "delta[2]", "delta[3]", "delta[4]",
+];
+
+fn arr<const K: usize>(values: &[f64], start: usize) -> [f64; K] {
+    let mut a = [0.0; K];
+    a.copy_from_slice(&values[start..start + K]);
+    a
+}
+
+/// Reads the physical parameters from the values (by name, resolved at compile time).
+pub fn params_from(values: &[f64]) -> Params {
+    const fn at(name: &str) -> usize {
+        fmu_runtime::vars::index_of(&VARIABLES, name)
+    }
+    let g = |i: usize| values[i];
+    Params {
+        m: g(v::MASS),
+        ix: g(at("Ix")),
+        iy: g(at("Iy")),
+        iz: g(at("Iz")),
+        h_meta: g(at("h_meta")),
+        g: g(at("g")),
+        x_ud: g(at("X_ud")),
+        x_uu: g(at("X_uu")),
+        x_qq: g(at("X_qq")),
+        x_rr: g(at("X_rr")),
+        x_vr: g(at("X_vr")),
+        x_wq: g(at("X_wq")),
+        y_vd: g(at("Y_vd")),
+        y_rd: g(at("Y_rd")),
+        y_vv: g(at("Y_vv")),
+        y_rr: g(at("Y_rr")),
+        y_uv: g(at("Y_uv")),
+        y_ur: g(at("Y_ur")),
+        y_wp: g(at("Y_wp")),
+        y_pq: g(at("Y_pq")),
+        z_wd: g(at("Z_wd")),
+        z_qd: g(at("Z_qd")),
+        z_uw: g(at("Z_uw")),
+        z_ww: g(at("Z_ww")),
+        z_qq: g(at("Z_qq")),
+        z_uq: g(at("Z_uq")),
+        z_vp: g(at("Z_vp")),
+        z_rp: g(at("Z_rp")),
+        k_pd: g(at("K_pd")),
+        k_pp: g(at("K_pp")),
+        m_wd: g(at("M_wd")),
+        m_qd: g(at("M_qd")),
+        m_ww: g(at("M_ww")),
+        m_qq: g(at("M_qq")),
+        m_uq: g(at("M_uq")),
+        m_vp: g(at("M_vp")),
+        m_rp: g(at("M_rp")),
+        n_vd: g(at("N_vd")),
+        n_rd: g(at("N_rd")),
+        n_uv: g(at("N_uv")),
+        n_vv: g(at("N_vv")),
+        n_rr: g(at("N_rr")),
+        n_wp: g(at("N_wp")),
+        n_ur: g(at("N_ur")),
+        j0: g(v::J0),
+        beta: g(v::BETA_P),
+        rate_max: g(v::RATE_MAX),
+        c_sig: arr(values, v::C_SIG),
+        a_d: arr(values, v::A_D),
+        w_d: arr(values, v::W_D),
+        a_i: arr(values, v::A_I),
+        w_i: arr(values, v::W_I),
+    }
+}
+
+/// Reads the inputs from the values.
+pub fn inputs_from(values: &[f64]) -> Inputs {
+    Inputs { delta_dot_cmd: arr(values, v::DELTA_DOT_CMD), tau_u: values[v::TAU_U], d_ext: arr(values, v::D_EXT) }
+}
+
+/// The initial state from the `*_0` parameters; the quaternion is normalised.
+pub fn initial_state(values: &[f64]) -> Result<[f64; NX], String> {
+    let mut x = [0.0; NX];
+    x[physics::I_POS..physics::I_POS + 3].copy_from_slice(&values[v::ETA1_0..v::ETA1_0 + 3]);
+    let q: [f64; 4] = arr(values, v::Q_0);
+    let norm = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    if !(norm > 1e-6) {
+        return Err(format!("initial quaternion q_0 = {q:?} has norm {norm}, cannot be normalised"));
+    }
+    for k in 0..4 {
+        x[physics::I_QUAT + k] = q[k] / norm;
+    }
+    x[physics::I_NU1..physics::I_NU1 + 3].copy_from_slice(&values[v::NU1_0..v::NU1_0 + 3]);
+    x[physics::I_NU2..physics::I_NU2 + 3].copy_from_slice(&values[v::NU2_0..v::NU2_0 + 3]);
+    x[physics::I_DELTA..physics::I_DELTA + 4].copy_from_slice(&values[v::DELTA_0..v::DELTA_0 + 4]);
+    Ok(x)
+}
+
+impl Model for Plant {
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "AuvCmgPlant",
+        description: "REMUS-class AUV in 6 DOF (Prestero hydrodynamics, metacentric restoring moment, disturbances, time-varying inertia) with an internal pyramid cluster of four single-gimbal control moment gyros",
+        author: "auv-cmg-fmu developers",
+        version: env!("CARGO_PKG_VERSION"),
+        copyright: "auv-cmg-fmu developers",
+        license: "MIT OR Apache-2.0",
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 60.0, tolerance: 1e-6, step_size: 0.01 },
+        can_get_and_set_fmu_state: false,
+        can_serialize_fmu_state: false,
+    };
+
+    fn variables() -> &'static [Variable] {
+        &VARIABLES
+    }
+
+    fn state_names() -> &'static [&'static str] {
+        &STATE_NAMES
+    }
+
+    fn new(values: &[f64], _start_time: f64) -> Result<Self, String> {
+        Ok(Plant { x: initial_state(values)? })
+    }
+
+    fn do_step(&mut self, values: &[f64], t: f64, h: f64) -> Result<(), String> {
+        let p = params_from(values);
+        let u = inputs_from(values);
+        physics::advance(&p, t, &mut self.x, &u, h, values[v::H_MAX]);
+        Ok(())
+    }
+
+    fn outputs(&self, values: &mut [f64], t: f64) {
+        let p = params_from(values);
+        let u = inputs_from(values);
+        let o = physics::outputs(&p, t, &self.x, &u);
+        let x = &self.x;
+        values[v::ETA1..v::ETA1 + 3].copy_from_slice(&x[physics::I_POS..physics::I_POS + 3]);
+        values[v::Q..v::Q + 4].copy_from_slice(&x[physics::I_QUAT..physics::I_QUAT + 4]);
+        values[v::NU1..v::NU1 + 3].copy_from_slice(&x[physics::I_NU1..physics::I_NU1 + 3]);
+        values[v::NU2..v::NU2 + 3].copy_from_slice(&x[physics::I_NU2..physics::I_NU2 + 3]);
+        values[v::DELTA..v::DELTA + 4].copy_from_slice(&x[physics::I_DELTA..physics::I_DELTA + 4]);
+        values[v::EULER..v::EULER + 3].copy_from_slice(&o.euler);
+        values[v::H_CMG..v::H_CMG + 3].copy_from_slice(&o.h_cmg);
+        values[v::TAU_CMG..v::TAU_CMG + 3].copy_from_slice(&o.tau_cmg);
+        values[v::DELTA_DOT..v::DELTA_DOT + 4].copy_from_slice(&o.delta_dot);
+        values[v::D..v::D + 3].copy_from_slice(&o.d);
+        values[v::SING_MEASURE] = o.sing_measure;
+        values[v::L_EARTH..v::L_EARTH + 3].copy_from_slice(&o.l_earth);
+    }
+
+    fn states(&self) -> &[f64] {
+        &self.x
+    }
+
+    fn set_states(&mut self, states: &[f64]) {
+        self.x.copy_from_slice(states);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmu_runtime::vars::check_table;
+
+    #[test]
+    fn table_is_sound() {
+        assert_eq!(check_table(&VARIABLES), Vec::<String>::new());
+    }
+
+    #[test]
+    fn start_values_are_preset_a_case_1() {
+        let values = fmu_runtime::start_values::<Plant>();
+        assert_eq!(params_from(&values), Params::preset_a());
+        assert_eq!(inputs_from(&values), Inputs { tau_u: 2.0, ..Inputs::default() });
+        assert_eq!(crate::variables::BETA.to_bits(), physics::default_beta().to_bits());
+    }
+
+    #[test]
+    fn group_offsets_name_contiguous_arrays() {
+        let groups: &[(usize, &str, usize)] = &[
+            (v::DELTA_DOT_CMD, "delta_dot_cmd", 4),
+            (v::D_EXT, "d_ext", 3),
+            (v::ETA1, "eta1", 3),
+            (v::Q, "q", 4),
+            (v::NU1, "nu1", 3),
+            (v::NU2, "nu2", 3),
+            (v::DELTA, "delta", 4),
+            (v::EULER, "euler", 3),
+            (v::H_CMG, "h_cmg", 3),
+            (v::TAU_CMG, "tau_cmg", 3),
+            (v::DELTA_DOT, "delta_dot", 4),
+            (v::D, "d", 3),
+            (v::L_EARTH, "l_earth", 3),
+            (v::C_SIG, "c_sig", 3),
+            (v::A_D, "a_d", 3),
+            (v::W_D, "w_d", 3),
+            (v::A_I, "a_I", 3),
+            (v::W_I, "w_I", 3),
+            (v::ETA1_0, "eta1_0", 3),
+            (v::Q_0, "q_0", 4),
+            (v::NU1_0, "nu1_0", 3),
+            (v::NU2_0, "nu2_0", 3),
+            (v::DELTA_0, "delta_0", 4),
+        ];
+        for &(start, base, len) in groups {
+            for k in 0..len {
+                assert_eq!(VARIABLES[start + k].name, format!("{base}[{}]", k + 1));
+            }
+        }
+        for (i, name) in STATE_NAMES.iter().enumerate() {
+            let _ = i;
+            assert!(VARIABLES.iter().any(|w| w.name == *name), "{name}");
+        }
+    }
+}

@@ -1,0 +1,207 @@
+//! The plant's variable table: the one source of truth for its model description, its
+//! start values and its value references. The index constants below are looked up by
+//! name at compile time, so the model code cannot drift from the table.
+
+use fmu_runtime::vars::{Variability::Fixed, Variability::Tunable, Variable, index_of, numbered};
+
+use crate::physics::{DEFAULT_J0, DEFAULT_RATE_MAX};
+
+const RAD: Option<&str> = Some("rad");
+const RADS: Option<&str> = Some("rad/s");
+const NM: Option<&str> = Some("N.m");
+const NMS: Option<&str> = Some("N.m.s");
+const M: Option<&str> = Some("m");
+const MS: Option<&str> = Some("m/s");
+const KGM2: Option<&str> = Some("kg.m2");
+
+/// `acos(1/sqrt(3))`, the skew angle of the pyramid, to the last bit of the `libm` value
+/// (checked by a test against `physics::default_beta`).
+pub const BETA: f64 = 0.955_316_618_124_509_2;
+
+/// Plant outputs that depend on the gimbal-rate command input (direct feedthrough).
+const CMD: &[&str] = &["delta_dot_cmd[1]", "delta_dot_cmd[2]", "delta_dot_cmd[3]", "delta_dot_cmd[4]"];
+
+const fn coef(name: &'static str, start: f64, description: &'static str) -> Variable {
+    Variable::parameter(name, Tunable, start, None, description)
+}
+
+const RAW: &[Variable] = &[
+    // ---- inputs ----
+    Variable::input("delta_dot_cmd[1]", 0.0, RADS, "Gimbal rate command, gimbal 1 (clamped to +-rate_max)").display("deg/s"),
+    Variable::input("delta_dot_cmd[2]", 0.0, RADS, "Gimbal rate command, gimbal 2 (clamped to +-rate_max)").display("deg/s"),
+    Variable::input("delta_dot_cmd[3]", 0.0, RADS, "Gimbal rate command, gimbal 3 (clamped to +-rate_max)").display("deg/s"),
+    Variable::input("delta_dot_cmd[4]", 0.0, RADS, "Gimbal rate command, gimbal 4 (clamped to +-rate_max)").display("deg/s"),
+    Variable::input("tau_u", 2.0, Some("N"), "Propeller thrust along body x"),
+    Variable::input("d_ext[1]", 0.0, NM, "Extra external torque about body x, added to d(t)"),
+    Variable::input("d_ext[2]", 0.0, NM, "Extra external torque about body y, added to d(t)"),
+    Variable::input("d_ext[3]", 0.0, NM, "Extra external torque about body z, added to d(t)"),
+    // ---- outputs: states ----
+    Variable::output("eta1[1]", M, "Position north (earth frame, NED)"),
+    Variable::output("eta1[2]", M, "Position east (earth frame, NED)"),
+    Variable::output("eta1[3]", M, "Position down (earth frame, NED)"),
+    Variable::output("q[1]", None, "Attitude quaternion xi1 (body to earth, scalar last)"),
+    Variable::output("q[2]", None, "Attitude quaternion xi2 (body to earth, scalar last)"),
+    Variable::output("q[3]", None, "Attitude quaternion xi3 (body to earth, scalar last)"),
+    Variable::output("q[4]", None, "Attitude quaternion eta, the scalar part"),
+    Variable::output("nu1[1]", MS, "Surge velocity u (body frame)"),
+    Variable::output("nu1[2]", MS, "Sway velocity v (body frame)"),
+    Variable::output("nu1[3]", MS, "Heave velocity w (body frame)"),
+    Variable::output("nu2[1]", RADS, "Roll rate p (body frame)").display("deg/s"),
+    Variable::output("nu2[2]", RADS, "Pitch rate q (body frame)").display("deg/s"),
+    Variable::output("nu2[3]", RADS, "Yaw rate r (body frame)").display("deg/s"),
+    Variable::output("delta[1]", RAD, "Gimbal angle 1").display("deg"),
+    Variable::output("delta[2]", RAD, "Gimbal angle 2").display("deg"),
+    Variable::output("delta[3]", RAD, "Gimbal angle 3").display("deg"),
+    Variable::output("delta[4]", RAD, "Gimbal angle 4").display("deg"),
+    // ---- outputs: derived ----
+    Variable::output("euler[1]", RAD, "Roll angle phi = atan2(E32, E33)").display("deg"),
+    Variable::output("euler[2]", RAD, "Pitch angle theta = -asin(E31)").display("deg"),
+    Variable::output("euler[3]", RAD, "Yaw angle psi = atan2(E21, E11)").display("deg"),
+    Variable::output("h_cmg[1]", NMS, "CMG cluster angular momentum H, body x"),
+    Variable::output("h_cmg[2]", NMS, "CMG cluster angular momentum H, body y"),
+    Variable::output("h_cmg[3]", NMS, "CMG cluster angular momentum H, body z"),
+    Variable::output("tau_cmg[1]", NM, "CMG torque on the vehicle -J0 C(delta) delta_dot, body x").depends_on(CMD),
+    Variable::output("tau_cmg[2]", NM, "CMG torque on the vehicle -J0 C(delta) delta_dot, body y").depends_on(CMD),
+    Variable::output("tau_cmg[3]", NM, "CMG torque on the vehicle -J0 C(delta) delta_dot, body z").depends_on(CMD),
+    Variable::output("delta_dot[1]", RADS, "Applied (clamped) gimbal rate 1").display("deg/s").depends_on(CMD),
+    Variable::output("delta_dot[2]", RADS, "Applied (clamped) gimbal rate 2").display("deg/s").depends_on(CMD),
+    Variable::output("delta_dot[3]", RADS, "Applied (clamped) gimbal rate 3").display("deg/s").depends_on(CMD),
+    Variable::output("delta_dot[4]", RADS, "Applied (clamped) gimbal rate 4").display("deg/s").depends_on(CMD),
+    Variable::output("d[1]", NM, "Disturbance d(t) about body x (without d_ext)"),
+    Variable::output("d[2]", NM, "Disturbance d(t) about body y (without d_ext)"),
+    Variable::output("d[3]", NM, "Disturbance d(t) about body z (without d_ext)"),
+    Variable::output("sing_measure", None, "Singular measure det(C C^T) of the CMG Jacobian (0 at a singularity)"),
+    Variable::output("l_earth[1]", NMS, "Total angular momentum R(q)(I nu2 + H), earth x (rigid-body inertia only)"),
+    Variable::output("l_earth[2]", NMS, "Total angular momentum R(q)(I nu2 + H), earth y (rigid-body inertia only)"),
+    Variable::output("l_earth[3]", NMS, "Total angular momentum R(q)(I nu2 + H), earth z (rigid-body inertia only)"),
+    // ---- rigid body ----
+    Variable::parameter("m", Tunable, 30.48, Some("kg"), "Vehicle mass").range(Some(1e-6), None),
+    Variable::parameter("Ix", Tunable, 0.177, KGM2, "Rigid-body roll inertia (constant part)").range(Some(1e-9), None),
+    Variable::parameter("Iy", Tunable, 3.45, KGM2, "Rigid-body pitch inertia (constant part)").range(Some(1e-9), None),
+    Variable::parameter("Iz", Tunable, 3.45, KGM2, "Rigid-body yaw inertia (constant part)").range(Some(1e-9), None),
+    Variable::parameter("h_meta", Tunable, 0.02, M, "Metacentric height h (= zG), restoring moment m g h"),
+    Variable::parameter("g", Tunable, 9.8, Some("m/s2"), "Gravitational acceleration"),
+    // ---- hydrodynamics (Prestero 2001, preset A) ----
+    coef("X_ud", -0.930, "Surge added mass X_u-dot (kg)"),
+    coef("X_uu", -1.62, "Surge drag X_u|u| (kg/m)"),
+    coef("X_qq", -1.93, "X_qq, multiplies q^2 (kg.m)"),
+    coef("X_rr", -1.93, "X_rr, multiplies r^2 (kg.m)"),
+    coef("X_vr", 35.5, "X_vr (kg)"),
+    coef("X_wq", -35.5, "X_wq (kg)"),
+    coef("Y_vd", -35.5, "Sway added mass Y_v-dot (kg)"),
+    coef("Y_rd", 1.93, "Y_r-dot (kg.m)"),
+    coef("Y_vv", -1310.0, "Sway drag Y_v|v| (kg/m); preset B: -131"),
+    coef("Y_rr", 0.632, "Y_r|r| (kg.m)"),
+    coef("Y_uv", -28.6, "Y_uv (kg/m)"),
+    coef("Y_ur", 5.22, "Y_ur (kg)"),
+    coef("Y_wp", 35.5, "Y_wp (kg)"),
+    coef("Y_pq", 1.93, "Y_pq (kg.m)"),
+    coef("Z_wd", -35.5, "Heave added mass Z_w-dot (kg)"),
+    coef("Z_qd", -1.93, "Z_q-dot (kg.m)"),
+    coef("Z_uw", -28.6, "Z_uw (kg/m)"),
+    coef("Z_ww", -131.0, "Heave drag Z_w|w| (kg/m)"),
+    coef("Z_qq", -0.632, "Z_q|q| (kg.m)"),
+    coef("Z_uq", -5.22, "Z_uq (kg)"),
+    coef("Z_vp", -35.5, "Z_vp (kg)"),
+    coef("Z_rp", 1.93, "Z_rp (kg.m)"),
+    coef("K_pd", -0.0704, "Roll added inertia K_p-dot (kg.m2); preset B: -0.0141"),
+    coef("K_pp", -0.130, "Roll drag K_p|p| (kg.m2); preset B: -0.0013"),
+    coef("M_wd", -1.93, "M_w-dot (kg.m)"),
+    coef("M_qd", -4.88, "Pitch added inertia M_q-dot (kg.m2)"),
+    coef("M_ww", 3.18, "M_w|w| (kg)"),
+    coef("M_qq", -188.0, "Pitch drag M_q|q| (kg.m2); preset B: -9.40"),
+    coef("M_uq", -2.00, "M_uq (kg.m)"),
+    coef("M_vp", -1.93, "M_vp (kg.m)"),
+    coef("M_rp", 4.86, "M_rp (kg.m2)"),
+    coef("N_vd", 1.93, "N_v-dot (kg.m)"),
+    coef("N_rd", -4.88, "Yaw added inertia N_r-dot (kg.m2)"),
+    coef("N_uv", -24.0, "N_uv (kg)"),
+    coef("N_vv", -3.18, "N_v|v| (kg)"),
+    coef("N_rr", -94.0, "Yaw drag N_r|r| (kg.m2); preset B: -9.40"),
+    coef("N_wp", -1.93, "N_wp (kg.m)"),
+    coef("N_ur", -2.00, "N_ur (kg.m)"),
+    // ---- CMG cluster ----
+    Variable::parameter("J0", Fixed, DEFAULT_J0, NMS, "Angular momentum of each gyro (see docs/MOMENTUM.md for the sizing)").range(Some(0.0), None),
+    Variable::parameter("beta", Fixed, BETA, RAD, "Pyramid skew angle, acos(1/sqrt 3)").display("deg"),
+    Variable::parameter("rate_max", Tunable, DEFAULT_RATE_MAX, RADS, "Gimbal rate limit; commands are clamped to +-rate_max").display("deg/s").range(Some(0.0), None),
+    // ---- disturbance d(t) = c_sig .* sign(nu2) + a_d .* sin(w_d t) (Case 1 defaults) ----
+    Variable::parameter("c_sig[1]", Tunable, 0.0, NM, "Sign-disturbance amplitude, x (Case 2: 0.1)"),
+    Variable::parameter("c_sig[2]", Tunable, 0.0, NM, "Sign-disturbance amplitude, y (Case 2: 0.1)"),
+    Variable::parameter("c_sig[3]", Tunable, 0.0, NM, "Sign-disturbance amplitude, z (Case 2: 0.1)"),
+    Variable::parameter("a_d[1]", Tunable, 1.0, NM, "Sinusoidal disturbance amplitude, x"),
+    Variable::parameter("a_d[2]", Tunable, 1.0, NM, "Sinusoidal disturbance amplitude, y (Case 2: 2)"),
+    Variable::parameter("a_d[3]", Tunable, 1.0, NM, "Sinusoidal disturbance amplitude, z (Case 2: 3)"),
+    Variable::parameter("w_d[1]", Tunable, 0.1, RADS, "Sinusoidal disturbance frequency, x"),
+    Variable::parameter("w_d[2]", Tunable, 0.2, RADS, "Sinusoidal disturbance frequency, y"),
+    Variable::parameter("w_d[3]", Tunable, 0.3, RADS, "Sinusoidal disturbance frequency, z"),
+    // ---- time-varying inertia I(t) = diag(I) + diag(a_I .* sin(w_I t)) ----
+    Variable::parameter("a_I[1]", Fixed, 0.0, KGM2, "Inertia variation amplitude, x (Case 2: 0.1)"),
+    Variable::parameter("a_I[2]", Fixed, 0.0, KGM2, "Inertia variation amplitude, y (Case 2: 0.2)"),
+    Variable::parameter("a_I[3]", Fixed, 0.0, KGM2, "Inertia variation amplitude, z (Case 2: 0.3)"),
+    Variable::parameter("w_I[1]", Fixed, 0.1, RADS, "Inertia variation frequency, x"),
+    Variable::parameter("w_I[2]", Fixed, 0.2, RADS, "Inertia variation frequency, y"),
+    Variable::parameter("w_I[3]", Fixed, 0.3, RADS, "Inertia variation frequency, z"),
+    // ---- initial state ----
+    Variable::parameter("eta1_0[1]", Fixed, 0.0, M, "Initial position north"),
+    Variable::parameter("eta1_0[2]", Fixed, 0.0, M, "Initial position east"),
+    Variable::parameter("eta1_0[3]", Fixed, 0.0, M, "Initial position down"),
+    Variable::parameter("q_0[1]", Fixed, 0.0, None, "Initial attitude quaternion xi1 (normalised at initialization)"),
+    Variable::parameter("q_0[2]", Fixed, 0.0, None, "Initial attitude quaternion xi2"),
+    Variable::parameter("q_0[3]", Fixed, 0.0, None, "Initial attitude quaternion xi3"),
+    Variable::parameter("q_0[4]", Fixed, 1.0, None, "Initial attitude quaternion eta (scalar)"),
+    Variable::parameter("nu1_0[1]", Fixed, 0.0, MS, "Initial surge velocity"),
+    Variable::parameter("nu1_0[2]", Fixed, 0.0, MS, "Initial sway velocity"),
+    Variable::parameter("nu1_0[3]", Fixed, 0.0, MS, "Initial heave velocity"),
+    Variable::parameter("nu2_0[1]", Fixed, 0.0, RADS, "Initial roll rate").display("deg/s"),
+    Variable::parameter("nu2_0[2]", Fixed, 0.0, RADS, "Initial pitch rate").display("deg/s"),
+    Variable::parameter("nu2_0[3]", Fixed, 0.0, RADS, "Initial yaw rate").display("deg/s"),
+    Variable::parameter("delta_0[1]", Fixed, 0.0, RAD, "Initial gimbal angle 1").display("deg"),
+    Variable::parameter("delta_0[2]", Fixed, 0.0, RAD, "Initial gimbal angle 2").display("deg"),
+    Variable::parameter("delta_0[3]", Fixed, 0.0, RAD, "Initial gimbal angle 3").display("deg"),
+    Variable::parameter("delta_0[4]", Fixed, 0.0, RAD, "Initial gimbal angle 4").display("deg"),
+    // ---- integrator ----
+    Variable::parameter("h_max", Tunable, 0.001, Some("s"), "Longest internal RK4 step; each communication step is split into ceil(H/h_max) equal steps").range(Some(1e-7), Some(1.0)),
+];
+
+/// Number of variables.
+pub const N: usize = RAW.len();
+
+/// The table, value references numbered by position.
+pub static VARIABLES: [Variable; N] = numbered::<N>(RAW);
+
+const fn at(name: &str) -> usize {
+    index_of(RAW, name)
+}
+
+// First index of each group (the groups are contiguous in the table).
+pub const DELTA_DOT_CMD: usize = at("delta_dot_cmd[1]");
+pub const TAU_U: usize = at("tau_u");
+pub const D_EXT: usize = at("d_ext[1]");
+pub const ETA1: usize = at("eta1[1]");
+pub const Q: usize = at("q[1]");
+pub const NU1: usize = at("nu1[1]");
+pub const NU2: usize = at("nu2[1]");
+pub const DELTA: usize = at("delta[1]");
+pub const EULER: usize = at("euler[1]");
+pub const H_CMG: usize = at("h_cmg[1]");
+pub const TAU_CMG: usize = at("tau_cmg[1]");
+pub const DELTA_DOT: usize = at("delta_dot[1]");
+pub const D: usize = at("d[1]");
+pub const SING_MEASURE: usize = at("sing_measure");
+pub const L_EARTH: usize = at("l_earth[1]");
+pub const MASS: usize = at("m");
+pub const X_UD: usize = at("X_ud");
+pub const J0: usize = at("J0");
+pub const BETA_P: usize = at("beta");
+pub const RATE_MAX: usize = at("rate_max");
+pub const C_SIG: usize = at("c_sig[1]");
+pub const A_D: usize = at("a_d[1]");
+pub const W_D: usize = at("w_d[1]");
+pub const A_I: usize = at("a_I[1]");
+pub const W_I: usize = at("w_I[1]");
+pub const ETA1_0: usize = at("eta1_0[1]");
+pub const Q_0: usize = at("q_0[1]");
+pub const NU1_0: usize = at("nu1_0[1]");
+pub const NU2_0: usize = at("nu2_0[1]");
+pub const DELTA_0: usize = at("delta_0[1]");
+pub const H_MAX: usize = at("h_max");

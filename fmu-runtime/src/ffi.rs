@@ -1,0 +1,818 @@
+//! The FMI 2.0 C ABI: the only module of the project with `unsafe`.
+//!
+//! [`export_fmi2!`](crate::export_fmi2) expands, in a model crate, to every FMI 2.0
+//! function (Co-Simulation, common and Model Exchange symbols) as a thin
+//! `extern "C"` wrapper around a generic function here. Each generic function:
+//! - catches panics (a panic crossing `extern "C"` would abort the host); a panic poisons
+//!   the instance (state Fatal), is logged, and returns `fmi2Fatal`;
+//! - checks the component pointer (NULL, and a magic number against foreign pointers and
+//!   most double frees) and every array/string pointer before touching it;
+//! - converts C values to Rust values and delegates to [`Instance`].
+//!
+//! Types are declared to match the standard headers as `bindgen` renders them (the
+//! `fmi-sys` crate); a test in each model crate checks every exported function against
+//! `fmi-sys`'s `fmi2…TYPE` aliases at compile time.
+
+#![allow(unsafe_code)]
+#![allow(non_camel_case_types, non_snake_case, non_upper_case_globals)]
+
+use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use crate::Model;
+use crate::instance::{Func, Instance, Status, StatusKind, panic_message};
+use crate::logging::{Logger, NullLogger, escape_percent};
+use crate::vars::Category;
+
+pub type fmi2Component = *mut c_void;
+pub type fmi2ComponentEnvironment = *mut c_void;
+pub type fmi2FMUstate = *mut c_void;
+pub type fmi2ValueReference = c_uint;
+pub type fmi2Real = f64;
+pub type fmi2Integer = c_int;
+pub type fmi2Boolean = c_int;
+pub type fmi2Char = c_char;
+pub type fmi2String = *const fmi2Char;
+pub type fmi2Byte = c_char;
+pub type fmi2Status = c_uint;
+pub type fmi2Type = c_uint;
+pub type fmi2StatusKind = c_uint;
+
+pub const fmi2True: fmi2Boolean = 1;
+pub const fmi2False: fmi2Boolean = 0;
+const FMI2_CO_SIMULATION: fmi2Type = 1;
+
+pub type fmi2CallbackLogger = Option<
+    unsafe extern "C" fn(
+        componentEnvironment: fmi2ComponentEnvironment,
+        instanceName: fmi2String,
+        status: fmi2Status,
+        category: fmi2String,
+        message: fmi2String,
+        ...
+    ),
+>;
+pub type fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(nobj: usize, size: usize) -> *mut c_void>;
+pub type fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(obj: *mut c_void)>;
+pub type fmi2StepFinished = Option<unsafe extern "C" fn(componentEnvironment: fmi2ComponentEnvironment, status: fmi2Status)>;
+
+/// `fmi2CallbackFunctions`, as in `fmi2FunctionTypes.h`.
+#[repr(C)]
+pub struct fmi2CallbackFunctions {
+    pub logger: fmi2CallbackLogger,
+    pub allocateMemory: fmi2CallbackAllocateMemory,
+    pub freeMemory: fmi2CallbackFreeMemory,
+    pub stepFinished: fmi2StepFinished,
+    pub componentEnvironment: fmi2ComponentEnvironment,
+}
+
+/// `fmi2EventInfo` (Model Exchange; only for the refused `fmi2NewDiscreteStates`).
+#[repr(C)]
+pub struct fmi2EventInfo {
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    pub terminateSimulation: fmi2Boolean,
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    pub nextEventTimeDefined: fmi2Boolean,
+    pub nextEventTime: fmi2Real,
+}
+
+/// The declared log categories as C strings (same order as [`crate::vars::LOG_CATEGORIES`]).
+const CATEGORY_CSTR: [&CStr; 4] = [c"logStatusError", c"logStatusWarning", c"logEvents", c"logCalls"];
+
+/// The host's logger callback, with the environment pointer and the instance name it gets
+/// back on every call (cppfmu#5; the callbacks struct itself is not kept: fmi-standard#1923).
+struct CLogger {
+    logger: unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
+    env: fmi2ComponentEnvironment,
+    name: CString,
+}
+
+// SAFETY: the standard allows an instance to be used from different threads as long as
+// calls are not concurrent; the host's logger and environment pointer are then used from
+// whichever thread calls, which is what the host agreed to by handing them over.
+unsafe impl Send for CLogger {}
+
+impl Logger for CLogger {
+    fn log(&self, status: Status, category: Category, message: &str) {
+        // Interior NULs were replaced by escape_percent, so CString::new cannot fail.
+        let Ok(msg) = CString::new(escape_percent(message)) else { return };
+        let cat = CATEGORY_CSTR[category as usize];
+        // SAFETY: the pointer came from the host's fmi2CallbackFunctions; all string
+        // arguments are valid NUL-terminated strings that outlive the call, the category
+        // is never NULL and declared, and `%` is escaped so the host's vsnprintf reads no
+        // variadic arguments.
+        unsafe { (self.logger)(self.env, self.name.as_ptr(), status as fmi2Status, cat.as_ptr(), msg.as_ptr()) }
+    }
+}
+
+const MAGIC: u64 = 0x4155_5643_4d47_464d; // "AUVCMGFM"
+const FREED: u64 = 0xDEAD_0000_DEAD_0000;
+
+/// What `fmi2Component` points to.
+#[repr(C)]
+struct Handle<M: Model> {
+    magic: u64,
+    inst: Instance<M>,
+}
+
+fn st(s: Status) -> fmi2Status {
+    s as fmi2Status
+}
+
+/// Reads an optional C string. `Err` for invalid UTF-8.
+///
+/// # Safety
+/// `p` is NULL or points to a NUL-terminated string.
+unsafe fn opt_str<'a>(p: fmi2String) -> Result<Option<&'a str>, String> {
+    if p.is_null() {
+        return Ok(None);
+    }
+    // SAFETY: non-NULL and NUL-terminated by the caller's contract (FMI strings).
+    let c = unsafe { CStr::from_ptr(p) };
+    c.to_str().map(Some).map_err(|e| format!("not valid UTF-8 ({e})"))
+}
+
+/// Resolves a component pointer, catches panics, and runs `body` on the instance.
+///
+/// # Safety
+/// `c` is NULL or a pointer returned by this library's `fmi2Instantiate` and not yet freed.
+unsafe fn with_instance<M: Model>(c: fmi2Component, f: Func, body: impl FnOnce(&mut Instance<M>) -> Status) -> fmi2Status {
+    if c.is_null() {
+        // No instance, so no logger to report through.
+        return st(Status::Error);
+    }
+    let handle = c.cast::<Handle<M>>();
+    // SAFETY: non-NULL and, by the caller's contract, a live Handle<M> allocated by
+    // fmi2Instantiate; the magic check catches some contract violations.
+    let handle = unsafe { &mut *handle };
+    if handle.magic != MAGIC {
+        return st(Status::Error);
+    }
+    let inst = &mut handle.inst;
+    match catch_unwind(AssertUnwindSafe(|| body(inst))) {
+        Ok(s) => st(s),
+        Err(payload) => {
+            let msg = panic_message(payload.as_ref());
+            let _ = catch_unwind(AssertUnwindSafe(|| inst.poison(f, &msg)));
+            st(Status::Fatal)
+        }
+    }
+}
+
+/// A slice from a C array; `Err` when the pointer is NULL but `n > 0`.
+///
+/// # Safety
+/// `p` is NULL or points to `n` valid elements.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Result<&'a [T], ()> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(());
+    }
+    // SAFETY: non-NULL and `n` elements long by the caller's contract.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// A mutable slice from a C array; `Err` when the pointer is NULL but `n > 0`.
+///
+/// # Safety
+/// `p` is NULL or points to `n` valid, writable elements not aliased elsewhere.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Result<&'a mut [T], ()> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(());
+    }
+    // SAFETY: non-NULL, `n` writable elements, unaliased, by the caller's contract.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+fn null_arg<M: Model>(inst: &mut Instance<M>, f: Func, arg: &str, n: usize) -> Status {
+    inst.refuse(f, &format!("argument {arg} is NULL although its length is {n}"))
+}
+
+// ---- functions without an instance ------------------------------------------------------
+
+pub fn get_types_platform() -> fmi2String {
+    c"default".as_ptr()
+}
+
+pub fn get_version() -> fmi2String {
+    c"2.0".as_ptr()
+}
+
+/// `fmi2Instantiate`.
+///
+/// # Safety
+/// String arguments are NULL or NUL-terminated; `functions` is NULL or points to an
+/// `fmi2CallbackFunctions` valid for the duration of the call.
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: NULL or a valid struct for this call, by the caller's contract.
+        let callbacks = unsafe { functions.as_ref() };
+        let (host_logger, env) = match callbacks {
+            Some(cb) => (cb.logger, cb.componentEnvironment),
+            None => (None, std::ptr::null_mut()),
+        };
+        // SAFETY: NULL or NUL-terminated, by the caller's contract.
+        let name = unsafe { opt_str(instance_name) };
+        let shown_name = match &name {
+            Ok(Some(n)) if !n.is_empty() => (*n).to_string(),
+            _ => "?".to_string(),
+        };
+        let logger: Box<dyn Logger> = match host_logger {
+            Some(l) => Box::new(CLogger {
+                logger: l,
+                env,
+                name: CString::new(shown_name.clone()).unwrap_or_default(),
+            }),
+            None => Box::new(NullLogger),
+        };
+        let refuse = |logger: &dyn Logger, why: String| {
+            logger.log(Status::Error, Category::Error, &format!("fmi2Instantiate: {why}"));
+            std::ptr::null_mut()
+        };
+        if callbacks.is_none() {
+            return refuse(logger.as_ref(), "argument functions is NULL".into());
+        }
+        let name = match name {
+            Ok(Some(n)) if !n.is_empty() => n,
+            Ok(Some(_)) => return refuse(logger.as_ref(), "argument instanceName is empty".into()),
+            Ok(None) => return refuse(logger.as_ref(), "argument instanceName is NULL".into()),
+            Err(e) => return refuse(logger.as_ref(), format!("argument instanceName is {e}")),
+        };
+        // SAFETY: NULL or NUL-terminated, by the caller's contract.
+        let guid = match unsafe { opt_str(guid) } {
+            Ok(Some(g)) => g,
+            Ok(None) => return refuse(logger.as_ref(), "argument fmuGUID is NULL".into()),
+            Err(e) => return refuse(logger.as_ref(), format!("argument fmuGUID is {e}")),
+        };
+        // SAFETY: NULL or NUL-terminated, by the caller's contract.
+        let resource = match unsafe { opt_str(resource_location) } {
+            Ok(r) => r,
+            Err(e) => {
+                logger.log(
+                    Status::Warning,
+                    Category::Warning,
+                    &format!("fmi2Instantiate: fmuResourceLocation is {e}; ignored, because this FMU reads no resources"),
+                );
+                None
+            }
+        };
+        match Instance::<M>::instantiate(
+            name,
+            fmu_type == FMI2_CO_SIMULATION,
+            guid,
+            resource,
+            logger,
+            logging_on != fmi2False,
+        ) {
+            Some(inst) => Box::into_raw(Box::new(Handle { magic: MAGIC, inst })).cast::<c_void>(),
+            None => std::ptr::null_mut(),
+        }
+    }));
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+/// `fmi2FreeInstance`.
+///
+/// # Safety
+/// `c` is NULL or a live component of this library; it is invalid afterwards.
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let handle = c.cast::<Handle<M>>();
+    // SAFETY: a live Handle<M> by the caller's contract (checked by the magic number).
+    if unsafe { (*handle).magic } != MAGIC {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: as above; the magic is overwritten first so that a second free of the
+        // same pointer is refused as long as the allocator has not reused the memory.
+        unsafe {
+            (*handle).magic = FREED;
+            (*handle).inst.log(Status::Ok, Category::Events, "fmi2FreeInstance: freed");
+            drop(Box::from_raw(handle));
+        }
+    }));
+}
+
+// ---- instance functions -----------------------------------------------------------------
+
+/// # Safety
+/// `c` as in [`with_instance`]; `categories` is NULL or points to `n` NUL-terminated strings.
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    const F: Func = Func::SetDebugLogging;
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let Ok(list) = slice(categories, n) else { return null_arg(inst, F, "categories", n) };
+            let mut names: Vec<&str> = Vec::with_capacity(n);
+            for (i, &p) in list.iter().enumerate() {
+                match opt_str(p) {
+                    Ok(Some(s)) => names.push(s),
+                    Ok(None) => return inst.refuse(F, &format!("categories[{i}] is NULL")),
+                    Err(e) => return inst.refuse(F, &format!("categories[{i}] is {e}")),
+                }
+            }
+            inst.set_debug_logging(logging_on != fmi2False, &names)
+        })
+    }
+}
+
+/// # Safety
+/// `c` as in [`with_instance`].
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, Func::SetupExperiment, |inst| {
+            inst.setup_experiment(
+                (tolerance_defined != fmi2False).then_some(tolerance),
+                start_time,
+                (stop_time_defined != fmi2False).then_some(stop_time),
+            )
+        })
+    }
+}
+
+/// Runs an argument-less instance function.
+///
+/// # Safety
+/// `c` as in [`with_instance`].
+pub unsafe fn simple<M: Model>(c: fmi2Component, f: Func) -> fmi2Status {
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, f, |inst| match f {
+            Func::EnterInitializationMode => inst.enter_initialization_mode(),
+            Func::ExitInitializationMode => inst.exit_initialization_mode(),
+            Func::Terminate => inst.terminate(),
+            Func::Reset => inst.reset(),
+            Func::CancelStep => inst.unsupported(f, "no asynchronous step is in progress"),
+            _ => inst.refuse(f, "internal: not an argument-less function"),
+        })
+    }
+}
+
+macro_rules! getter {
+    ($fname:ident, $func:expr, $t:ty, $method:ident) => {
+        /// # Safety
+        /// `c` as in [`with_instance`]; `vr` and `value` are NULL or point to `nvr` elements.
+        pub unsafe fn $fname<M: Model>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *mut $t,
+        ) -> fmi2Status {
+            const F: Func = $func;
+            // SAFETY: see the function's contract.
+            unsafe {
+                with_instance::<M>(c, F, |inst| {
+                    let Ok(vrs) = slice(vr, nvr) else { return null_arg(inst, F, "vr", nvr) };
+                    let Ok(out) = slice_mut(value, nvr) else { return null_arg(inst, F, "value", nvr) };
+                    inst.$method(vrs, out)
+                })
+            }
+        }
+    };
+}
+
+macro_rules! setter {
+    ($fname:ident, $func:expr, $t:ty, $method:ident) => {
+        /// # Safety
+        /// `c` as in [`with_instance`]; `vr` and `value` are NULL or point to `nvr` elements.
+        pub unsafe fn $fname<M: Model>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *const $t,
+        ) -> fmi2Status {
+            const F: Func = $func;
+            // SAFETY: see the function's contract.
+            unsafe {
+                with_instance::<M>(c, F, |inst| {
+                    let Ok(vrs) = slice(vr, nvr) else { return null_arg(inst, F, "vr", nvr) };
+                    let Ok(vals) = slice(value, nvr) else { return null_arg(inst, F, "value", nvr) };
+                    inst.$method(vrs, vals)
+                })
+            }
+        }
+    };
+}
+
+getter!(get_real, Func::GetReal, fmi2Real, get_real);
+getter!(get_integer, Func::GetInteger, fmi2Integer, get_integer);
+getter!(get_boolean, Func::GetBoolean, fmi2Boolean, get_boolean);
+setter!(set_real, Func::SetReal, fmi2Real, set_real);
+setter!(set_integer, Func::SetInteger, fmi2Integer, set_integer);
+setter!(set_boolean, Func::SetBoolean, fmi2Boolean, set_boolean);
+
+/// # Safety
+/// `c` as in [`with_instance`]; `vr` and `value` are NULL or point to `nvr` elements.
+pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+    const F: Func = Func::GetString;
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let Ok(vrs) = slice(vr, nvr) else { return null_arg(inst, F, "vr", nvr) };
+            if slice_mut(value, nvr).is_err() {
+                return null_arg(inst, F, "value", nvr);
+            }
+            inst.get_string_count(vrs)
+        })
+    }
+}
+
+/// # Safety
+/// `c` as in [`with_instance`]; `vr` and `value` are NULL or point to `nvr` elements.
+pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+    const F: Func = Func::SetString;
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let Ok(vrs) = slice(vr, nvr) else { return null_arg(inst, F, "vr", nvr) };
+            if slice(value, nvr).is_err() {
+                return null_arg(inst, F, "value", nvr);
+            }
+            inst.set_string_count(vrs)
+        })
+    }
+}
+
+/// # Safety
+/// `c` as in [`with_instance`].
+pub unsafe fn do_step<M: Model>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_set_prior: fmi2Boolean) -> fmi2Status {
+    // SAFETY: see the function's contract.
+    unsafe { with_instance::<M>(c, Func::DoStep, |inst| inst.do_step(t, h)) }
+}
+
+/// # Safety
+/// `c` as in [`with_instance`]; `value` NULL or writable.
+pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    const F: Func = Func::GetRealStatus;
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let Ok(out) = slice_mut(value, 1) else { return null_arg(inst, F, "value", 1) };
+            match inst.get_real_status(StatusKind::from_raw(kind as i32)) {
+                Ok(v) => {
+                    out[0] = v;
+                    Status::Ok
+                }
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `c` as in [`with_instance`]; `value` NULL or writable.
+pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+    const F: Func = Func::GetBooleanStatus;
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let Ok(out) = slice_mut(value, 1) else { return null_arg(inst, F, "value", 1) };
+            match inst.get_boolean_status(StatusKind::from_raw(kind as i32)) {
+                Ok(v) => {
+                    out[0] = if v { fmi2True } else { fmi2False };
+                    Status::Ok
+                }
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+/// `fmi2GetStatus`, `fmi2GetIntegerStatus`, `fmi2GetStringStatus` (value pointer unused:
+/// every kind is refused).
+///
+/// # Safety
+/// `c` as in [`with_instance`].
+pub unsafe fn get_other_status<M: Model>(c: fmi2Component, f: Func, kind: fmi2StatusKind) -> fmi2Status {
+    // SAFETY: see the function's contract.
+    unsafe { with_instance::<M>(c, f, |inst| inst.get_other_status(f, StatusKind::from_raw(kind as i32))) }
+}
+
+/// A function for a capability this FMU declares false: logs why and returns fmi2Error.
+///
+/// # Safety
+/// `c` as in [`with_instance`].
+pub unsafe fn unsupported<M: Model>(c: fmi2Component, f: Func, why: &str) -> fmi2Status {
+    // SAFETY: see the function's contract.
+    unsafe { with_instance::<M>(c, f, |inst| inst.unsupported(f, why)) }
+}
+
+/// A Model Exchange function: this is a Co-Simulation-only FMU.
+///
+/// # Safety
+/// `c` as in [`with_instance`].
+pub unsafe fn model_exchange_only<M: Model>(c: fmi2Component, name: &str) -> fmi2Status {
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, Func::DoStep, |inst| {
+            let why = format!("this is a Model Exchange function; {} supports Co-Simulation only", M::INFO.model_identifier);
+            inst.fail_named(name, &why)
+        })
+    }
+}
+
+/// Exports every FMI 2.0 function for the model type `$model`. Use once, at the root of a
+/// model crate built as a `cdylib`.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        mod fmi2_exports {
+            #![allow(non_snake_case, clippy::missing_safety_doc)]
+            use super::*;
+            use $crate::ffi::*;
+            use $crate::instance::Func;
+            type M = $model;
+
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetTypesPlatform() -> fmi2String {
+                get_types_platform()
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetVersion() -> fmi2String {
+                get_version()
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { set_debug_logging::<M>(c, on, n, cats) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: fmi2String,
+                ty: fmi2Type,
+                guid: fmi2String,
+                res: fmi2String,
+                functions: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean,
+                logging_on: fmi2Boolean,
+            ) -> fmi2Component {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { instantiate::<M>(name, ty, guid, res, functions, visible, logging_on) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { free_instance::<M>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                tol_defined: fmi2Boolean,
+                tol: fmi2Real,
+                start: fmi2Real,
+                stop_defined: fmi2Boolean,
+                stop: fmi2Real,
+            ) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { simple::<M>(c, Func::EnterInitializationMode) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { simple::<M>(c, Func::ExitInitializationMode) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { simple::<M>(c, Func::Terminate) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { simple::<M>(c, Func::Reset) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { get_real::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { get_integer::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { get_boolean::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { get_string::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { set_real::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { set_integer::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { set_boolean::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { set_string::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, _s: *mut fmi2FMUstate) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { unsupported::<M>(c, Func::GetFmuState, "canGetAndSetFMUstate is false") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, _s: fmi2FMUstate) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { unsupported::<M>(c, Func::SetFmuState, "canGetAndSetFMUstate is false") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, _s: *mut fmi2FMUstate) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { unsupported::<M>(c, Func::FreeFmuState, "canGetAndSetFMUstate is false") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, _s: fmi2FMUstate, _n: *mut usize) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { unsupported::<M>(c, Func::SerializedFmuStateSize, "canSerializeFMUstate is false") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, _s: fmi2FMUstate, _b: *mut fmi2Byte, _n: usize) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { unsupported::<M>(c, Func::SerializeFmuState, "canSerializeFMUstate is false") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, _b: *const fmi2Byte, _n: usize, _s: *mut fmi2FMUstate) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { unsupported::<M>(c, Func::DeSerializeFmuState, "canSerializeFMUstate is false") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                _u: *const fmi2ValueReference,
+                _nu: usize,
+                _z: *const fmi2ValueReference,
+                _nz: usize,
+                _dv: *const fmi2Real,
+                _dz: *mut fmi2Real,
+            ) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { unsupported::<M>(c, Func::GetDirectionalDerivative, "providesDirectionalDerivative is false") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _order: *const fmi2Integer,
+                _v: *const fmi2Real,
+            ) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { unsupported::<M>(c, Func::SetRealInputDerivatives, "canInterpolateInputs is false: inputs are held over a step") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _order: *const fmi2Integer,
+                _v: *mut fmi2Real,
+            ) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { unsupported::<M>(c, Func::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_set_prior: fmi2Boolean) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { do_step::<M>(c, t, h, no_set_prior) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { simple::<M>(c, Func::CancelStep) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, k: fmi2StatusKind, _v: *mut fmi2Status) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { get_other_status::<M>(c, Func::GetStatus, k) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Real) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { get_real_status::<M>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, k: fmi2StatusKind, _v: *mut fmi2Integer) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { get_other_status::<M>(c, Func::GetIntegerStatus, k) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { get_boolean_status::<M>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, k: fmi2StatusKind, _v: *mut fmi2String) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { get_other_status::<M>(c, Func::GetStringStatus, k) }
+            }
+
+            // Model Exchange symbols: exported so that loaders which resolve every FMI 2
+            // symbol accept the library (FMPy#735, PyFMI#240); each refuses with a log line.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { model_exchange_only::<M>(c, "fmi2EnterEventMode") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, _e: *mut fmi2EventInfo) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { model_exchange_only::<M>(c, "fmi2NewDiscreteStates") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { model_exchange_only::<M>(c, "fmi2EnterContinuousTimeMode") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                _no_set_prior: fmi2Boolean,
+                _enter_event: *mut fmi2Boolean,
+                _terminate: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { model_exchange_only::<M>(c, "fmi2CompletedIntegratorStep") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, _t: fmi2Real) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { model_exchange_only::<M>(c, "fmi2SetTime") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, _x: *const fmi2Real, _n: usize) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { model_exchange_only::<M>(c, "fmi2SetContinuousStates") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, _dx: *mut fmi2Real, _n: usize) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { model_exchange_only::<M>(c, "fmi2GetDerivatives") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, _z: *mut fmi2Real, _n: usize) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { model_exchange_only::<M>(c, "fmi2GetEventIndicators") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { model_exchange_only::<M>(c, "fmi2GetContinuousStates") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> fmi2Status {
+                // SAFETY: the host's pointer, checked inside.
+                unsafe { model_exchange_only::<M>(c, "fmi2GetNominalsOfContinuousStates") }
+            }
+        }
+    };
+}

@@ -1,0 +1,843 @@
+//! One FMU instance: the FMI 2.0 Co-Simulation state machine, variable access and
+//! stepping, in safe Rust. The C ABI in [`crate::ffi`] converts pointers and delegates
+//! here.
+//!
+//! Error semantics follow the standard (FMI 2.0.4 §2.1.3): a call that returns
+//! `fmi2Error` leaves the instance in the `Error` state, from which only getters (for
+//! diagnosis), `fmi2SetDebugLogging`, `fmi2Reset` and `fmi2FreeInstance` are accepted.
+//! Every refusal is logged first with the function, the argument and the expected and
+//! actual values. A refused call changes no value: array setters validate every element
+//! before writing any, and a step whose result is not finite is rolled back.
+
+use std::path::PathBuf;
+
+use crate::Model;
+use crate::logging::{LogFilter, Logger, escape_percent};
+use crate::vars::{Causality, Category, VarType, Variability, Variable};
+
+pub use crate::logging::Status;
+
+/// The states of the FMI 2.0 Co-Simulation state machine this implementation can be in
+/// (`stepInProgress`, `stepFailed` and `stepCanceled` never occur: steps are synchronous
+/// and either succeed or return `fmi2Error`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Mode {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+impl Mode {
+    const fn bit(self) -> u8 {
+        1 << self as u8
+    }
+
+    /// The name used in log messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Mode::Instantiated => "Instantiated",
+            Mode::InitializationMode => "InitializationMode",
+            Mode::StepComplete => "StepComplete",
+            Mode::Terminated => "Terminated",
+            Mode::Error => "Error",
+            Mode::Fatal => "Fatal",
+        }
+    }
+
+    const ALL: [Mode; 6] = [
+        Mode::Instantiated,
+        Mode::InitializationMode,
+        Mode::StepComplete,
+        Mode::Terminated,
+        Mode::Error,
+        Mode::Fatal,
+    ];
+}
+
+const INST: u8 = Mode::Instantiated.bit();
+const INIT: u8 = Mode::InitializationMode.bit();
+const STEP: u8 = Mode::StepComplete.bit();
+const TERM: u8 = Mode::Terminated.bit();
+const ERR: u8 = Mode::Error.bit();
+const FATAL: u8 = Mode::Fatal.bit();
+const ANY_BUT_FATAL: u8 = INST | INIT | STEP | TERM | ERR;
+
+/// The instance-level FMI functions, with the states each is allowed in (the table of
+/// FMI 2.0.4 §4.2.4, Co-Simulation).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Func {
+    SetDebugLogging,
+    FreeInstance,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    GetString,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetString,
+    GetFmuState,
+    SetFmuState,
+    FreeFmuState,
+    SerializedFmuStateSize,
+    SerializeFmuState,
+    DeSerializeFmuState,
+    GetDirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+    GetRealStatus,
+    GetIntegerStatus,
+    GetBooleanStatus,
+    GetStringStatus,
+}
+
+impl Func {
+    /// The C name, for messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Func::SetDebugLogging => "fmi2SetDebugLogging",
+            Func::FreeInstance => "fmi2FreeInstance",
+            Func::SetupExperiment => "fmi2SetupExperiment",
+            Func::EnterInitializationMode => "fmi2EnterInitializationMode",
+            Func::ExitInitializationMode => "fmi2ExitInitializationMode",
+            Func::Terminate => "fmi2Terminate",
+            Func::Reset => "fmi2Reset",
+            Func::GetReal => "fmi2GetReal",
+            Func::GetInteger => "fmi2GetInteger",
+            Func::GetBoolean => "fmi2GetBoolean",
+            Func::GetString => "fmi2GetString",
+            Func::SetReal => "fmi2SetReal",
+            Func::SetInteger => "fmi2SetInteger",
+            Func::SetBoolean => "fmi2SetBoolean",
+            Func::SetString => "fmi2SetString",
+            Func::GetFmuState => "fmi2GetFMUstate",
+            Func::SetFmuState => "fmi2SetFMUstate",
+            Func::FreeFmuState => "fmi2FreeFMUstate",
+            Func::SerializedFmuStateSize => "fmi2SerializedFMUstateSize",
+            Func::SerializeFmuState => "fmi2SerializeFMUstate",
+            Func::DeSerializeFmuState => "fmi2DeSerializeFMUstate",
+            Func::GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
+            Func::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
+            Func::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
+            Func::DoStep => "fmi2DoStep",
+            Func::CancelStep => "fmi2CancelStep",
+            Func::GetStatus => "fmi2GetStatus",
+            Func::GetRealStatus => "fmi2GetRealStatus",
+            Func::GetIntegerStatus => "fmi2GetIntegerStatus",
+            Func::GetBooleanStatus => "fmi2GetBooleanStatus",
+            Func::GetStringStatus => "fmi2GetStringStatus",
+        }
+    }
+
+    /// The states in which the function may be called.
+    ///
+    /// Deliberate deviations from the standard's table, each more permissive and each
+    /// harmless: `fmi2Terminate` is also accepted in Instantiated, InitializationMode and
+    /// Terminated (libcosim#597: masters terminate after a failed set-up);
+    /// `fmi2FreeInstance` is accepted in every state including Fatal.
+    pub const fn allowed(self) -> u8 {
+        match self {
+            Func::SetDebugLogging => ANY_BUT_FATAL,
+            Func::FreeInstance => ANY_BUT_FATAL | FATAL,
+            Func::SetupExperiment | Func::EnterInitializationMode => INST,
+            Func::ExitInitializationMode => INIT,
+            Func::Terminate => INST | INIT | STEP | TERM,
+            Func::Reset => ANY_BUT_FATAL,
+            Func::GetReal | Func::GetInteger | Func::GetBoolean | Func::GetString => {
+                INIT | STEP | TERM | ERR
+            }
+            Func::SetReal | Func::SetInteger | Func::SetBoolean | Func::SetString => {
+                INST | INIT | STEP
+            }
+            Func::GetFmuState | Func::SerializedFmuStateSize | Func::SerializeFmuState => {
+                INIT | STEP | TERM | ERR
+            }
+            Func::SetFmuState | Func::DeSerializeFmuState => ANY_BUT_FATAL,
+            Func::FreeFmuState => ANY_BUT_FATAL,
+            Func::GetDirectionalDerivative => INIT | STEP | TERM | ERR,
+            Func::SetRealInputDerivatives => INST | INIT | STEP,
+            Func::GetRealOutputDerivatives => STEP | TERM | ERR,
+            Func::DoStep => STEP,
+            Func::CancelStep => 0,
+            Func::GetStatus
+            | Func::GetRealStatus
+            | Func::GetIntegerStatus
+            | Func::GetBooleanStatus
+            | Func::GetStringStatus => STEP | TERM | ERR,
+        }
+    }
+
+    fn allowed_names(self) -> String {
+        let names: Vec<&str> = Mode::ALL
+            .iter()
+            .filter(|m| self.allowed() & m.bit() != 0)
+            .map(|m| m.name())
+            .collect();
+        if names.is_empty() { "no state".to_string() } else { names.join(", ") }
+    }
+}
+
+/// `fmi2StatusKind`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StatusKind {
+    DoStepStatus,
+    PendingStatus,
+    LastSuccessfulTime,
+    Terminated,
+    Unknown(i32),
+}
+
+impl StatusKind {
+    pub fn from_raw(k: i32) -> Self {
+        match k {
+            0 => StatusKind::DoStepStatus,
+            1 => StatusKind::PendingStatus,
+            2 => StatusKind::LastSuccessfulTime,
+            3 => StatusKind::Terminated,
+            other => StatusKind::Unknown(other),
+        }
+    }
+}
+
+/// Relative tolerance for comparing communication points (FMPy#887 uses the same).
+const TIME_REL_TOL: f64 = 1e-9;
+/// Absolute floor of that tolerance, for times near zero.
+const TIME_ABS_TOL: f64 = 1e-12;
+
+fn times_match(a: f64, b: f64) -> bool {
+    (a - b).abs() <= TIME_ABS_TOL + TIME_REL_TOL * a.abs().max(b.abs())
+}
+
+/// One instance of model `M`.
+pub struct Instance<M: Model> {
+    name: String,
+    logger: Box<dyn Logger>,
+    filter: LogFilter,
+    mode: Mode,
+    /// Every variable's value, indexed by value reference.
+    values: Vec<f64>,
+    /// The model; `None` until first needed in Initialization Mode.
+    model: Option<M>,
+    /// Outputs in `values` are out of date (an input or parameter changed).
+    outputs_stale: bool,
+    start_time: f64,
+    stop_time: Option<f64>,
+    time: f64,
+    last_successful_time: f64,
+    resource_dir: Option<PathBuf>,
+}
+
+/// Returns the variable of a value reference, if any.
+fn var_of<M: Model>(vr: u32) -> Option<&'static Variable> {
+    M::variables().get(vr as usize)
+}
+
+impl<M: Model> Instance<M> {
+    /// `fmi2Instantiate` after the C layer has turned its arguments into Rust values.
+    /// Logs the reason and returns `None` on failure.
+    pub fn instantiate(
+        name: &str,
+        co_simulation: bool,
+        guid: &str,
+        resource_location: Option<&str>,
+        logger: Box<dyn Logger>,
+        logging_on: bool,
+    ) -> Option<Self> {
+        let mut inst = Instance {
+            name: name.to_string(),
+            logger,
+            filter: LogFilter::new(logging_on),
+            mode: Mode::Instantiated,
+            values: crate::start_values::<M>(),
+            model: None,
+            outputs_stale: true,
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            last_successful_time: 0.0,
+            resource_dir: None,
+        };
+        const F: &str = "fmi2Instantiate";
+        if !co_simulation {
+            inst.log_error(&format!(
+                "{F}: fmuType = fmi2ModelExchange is not supported; {} is a Co-Simulation FMU (expected fmuType = fmi2CoSimulation)",
+                M::INFO.model_identifier
+            ));
+            return None;
+        }
+        let expected = crate::xml::guid::<M>();
+        if guid != expected {
+            inst.log_error(&format!(
+                "{F}: fmuGUID = \"{guid}\" does not match the GUID of this binary \"{expected}\" (was the FMU rebuilt and an old unpacked copy used?)"
+            ));
+            return None;
+        }
+        match resource_location {
+            None => inst.log(
+                Status::Ok,
+                Category::Events,
+                &format!("{F}: no fmuResourceLocation given (this FMU reads no resources)"),
+            ),
+            Some(loc) => match crate::uri::resource_path(loc) {
+                Ok(p) => inst.resource_dir = Some(p),
+                Err(e) => inst.log(
+                    Status::Warning,
+                    Category::Warning,
+                    &format!("{F}: {e}; ignored, because this FMU reads no resources"),
+                ),
+            },
+        }
+        inst.log(
+            Status::Ok,
+            Category::Events,
+            &format!("{F}: instance \"{name}\" of {} created", M::INFO.model_identifier),
+        );
+        Some(inst)
+    }
+
+    // ---- logging -------------------------------------------------------------------
+
+    /// Logs one message if the filter lets it through.
+    pub fn log(&self, status: Status, category: Category, message: &str) {
+        if self.filter.passes(status, category) {
+            self.logger.log(status, category, message);
+        }
+    }
+
+    fn log_error(&self, message: &str) {
+        self.log(Status::Error, Category::Error, message);
+    }
+
+    /// Whether `logCalls` messages would be delivered (to skip formatting them).
+    pub fn logs_calls(&self) -> bool {
+        self.filter.passes(Status::Ok, Category::Calls)
+    }
+
+    /// Logs a refusal, moves to the Error state (unless Fatal) and returns `fmi2Error`.
+    fn fail(&mut self, f: Func, message: &str) -> Status {
+        self.fail_named(f.name(), message)
+    }
+
+    /// [`Instance::fail`] for a function that has no [`Func`] (the Model Exchange ones).
+    pub fn fail_named(&mut self, function: &str, message: &str) -> Status {
+        self.log_error(&format!("{function}: {message}"));
+        if self.mode != Mode::Fatal {
+            self.mode = Mode::Error;
+        }
+        Status::Error
+    }
+
+    /// Refuses a call for a reason found outside the instance (e.g. a NULL argument in the
+    /// C layer): logs, moves to the Error state, returns `fmi2Error`.
+    pub fn refuse(&mut self, f: Func, message: &str) -> Status {
+        self.fail(f, message)
+    }
+
+    /// Checks the state machine for `f`.
+    fn guard(&mut self, f: Func) -> Result<(), Status> {
+        if f.allowed() & self.mode.bit() != 0 {
+            return Ok(());
+        }
+        let msg = format!(
+            "not allowed in state {} (allowed in: {})",
+            self.mode.name(),
+            f.allowed_names()
+        );
+        if self.mode == Mode::Fatal {
+            self.log_error(&format!("{}: {msg}; the instance can only be freed", f.name()));
+            return Err(Status::Error);
+        }
+        Err(self.fail(f, &msg))
+    }
+
+    /// Marks the instance unusable after a panic inside the FMU and logs why.
+    pub fn poison(&mut self, f: Func, what: &str) {
+        self.mode = Mode::Fatal;
+        self.log(
+            Status::Fatal,
+            Category::Error,
+            &format!("{}: internal error ({what}); the instance is unusable and can only be freed", f.name()),
+        );
+    }
+
+    // ---- accessors -------------------------------------------------------------------
+
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    pub fn resource_dir(&self) -> Option<&std::path::Path> {
+        self.resource_dir.as_deref()
+    }
+    /// All values by value reference (outputs as last computed).
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+
+    // ---- life cycle ------------------------------------------------------------------
+
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
+        if let Err(s) = self.guard(Func::SetDebugLogging) {
+            return s;
+        }
+        match self.filter.set(logging_on, categories) {
+            Ok(()) => Status::Ok,
+            Err(e) => self.fail(Func::SetDebugLogging, &e),
+        }
+    }
+
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Status {
+        const F: Func = Func::SetupExperiment;
+        if let Err(s) = self.guard(F) {
+            return s;
+        }
+        if !start_time.is_finite() {
+            return self.fail(F, &format!("startTime = {start_time} is not finite"));
+        }
+        if let Some(stop) = stop_time
+            && !(stop.is_finite() && stop >= start_time)
+        {
+            return self.fail(
+                F,
+                &format!("stopTime = {stop} must be finite and >= startTime = {start_time}"),
+            );
+        }
+        if let Some(tol) = tolerance
+            && !(tol.is_finite() && tol > 0.0)
+        {
+            return self.fail(F, &format!("tolerance = {tol} must be finite and > 0"));
+        }
+        self.start_time = start_time;
+        self.stop_time = stop_time;
+        self.time = start_time;
+        self.last_successful_time = start_time;
+        self.outputs_stale = true;
+        if self.logs_calls() {
+            self.log(
+                Status::Ok,
+                Category::Calls,
+                &format!(
+                    "fmi2SetupExperiment: startTime = {start_time}, stopTime = {stop_time:?}, tolerance = {tolerance:?} (fixed-step integrators: the tolerance is not used)"
+                ),
+            );
+        }
+        Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        if let Err(s) = self.guard(Func::EnterInitializationMode) {
+            return s;
+        }
+        self.mode = Mode::InitializationMode;
+        self.outputs_stale = true;
+        self.log(Status::Ok, Category::Events, "fmi2EnterInitializationMode: entered Initialization Mode");
+        Status::Ok
+    }
+
+    /// Builds the model from the current values at the start time.
+    fn build_model(&mut self, f: Func) -> Result<(), Status> {
+        if let Err(e) = M::check_values(&self.values) {
+            return Err(self.fail(f, &e));
+        }
+        match M::new(&self.values, self.start_time) {
+            Ok(m) => {
+                self.model = Some(m);
+                Ok(())
+            }
+            Err(e) => Err(self.fail(f, &format!("cannot initialize at t = {}: {e}", self.start_time))),
+        }
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        const F: Func = Func::ExitInitializationMode;
+        if let Err(s) = self.guard(F) {
+            return s;
+        }
+        if let Err(s) = self.build_model(F) {
+            return s;
+        }
+        self.time = self.start_time;
+        self.last_successful_time = self.start_time;
+        if let Err(s) = self.refresh_outputs(F) {
+            return s;
+        }
+        self.mode = Mode::StepComplete;
+        self.log(Status::Ok, Category::Events, &format!("{}: initialized at t = {}", F.name(), self.time));
+        Status::Ok
+    }
+
+    pub fn terminate(&mut self) -> Status {
+        if let Err(s) = self.guard(Func::Terminate) {
+            return s;
+        }
+        self.mode = Mode::Terminated;
+        self.log(Status::Ok, Category::Events, &format!("fmi2Terminate: terminated at t = {}", self.time));
+        Status::Ok
+    }
+
+    /// `fmi2Reset`: everything as after `fmi2Instantiate` (values back to the start
+    /// values, no model, time 0); the logger, the log filter and the resource location
+    /// are kept.
+    pub fn reset(&mut self) -> Status {
+        if let Err(s) = self.guard(Func::Reset) {
+            return s;
+        }
+        self.values = crate::start_values::<M>();
+        self.model = None;
+        self.outputs_stale = true;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.time = 0.0;
+        self.last_successful_time = 0.0;
+        self.mode = Mode::Instantiated;
+        self.log(Status::Ok, Category::Events, "fmi2Reset: back to Instantiated with the start values");
+        Status::Ok
+    }
+
+    // ---- outputs ---------------------------------------------------------------------
+
+    /// Recomputes the outputs if inputs or parameters changed since they were computed. In
+    /// Initialization Mode the model is rebuilt from the current values first, so outputs
+    /// read there reflect what was just set (libcosim iterates get/set in that mode).
+    fn refresh_outputs(&mut self, f: Func) -> Result<(), Status> {
+        if !self.outputs_stale {
+            return Ok(());
+        }
+        match self.mode {
+            Mode::InitializationMode => self.build_model(f)?,
+            Mode::Instantiated => return Ok(()),
+            _ => {}
+        }
+        if let Some(model) = &self.model {
+            model.outputs(&mut self.values, self.time);
+            self.outputs_stale = false;
+            if let Some(bad) = self.first_non_finite_output() {
+                let (name, value) = (bad.name, self.values[bad.vr as usize]);
+                return Err(self.fail(
+                    f,
+                    &format!("output {name} = {value} is not finite at t = {}", self.time),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn first_non_finite_output(&self) -> Option<&'static Variable> {
+        M::variables().iter().find(|v| {
+            matches!(v.causality, Causality::Output | Causality::Local)
+                && !self.values[v.vr as usize].is_finite()
+        })
+    }
+
+    // ---- get -------------------------------------------------------------------------
+
+    fn get_values(&mut self, f: Func, ty: VarType, vrs: &[u32], mut put: impl FnMut(usize, f64)) -> Status {
+        if let Err(s) = self.guard(f) {
+            return s;
+        }
+        for (i, &vr) in vrs.iter().enumerate() {
+            if let Err(msg) = Self::check_vr(vr, ty) {
+                return self.fail(f, &format!("vr[{i}] = {vr}: {msg}"));
+            }
+        }
+        // In the Error state the values are returned as they are, for diagnosis only.
+        if self.mode != Mode::Error
+            && let Err(s) = self.refresh_outputs(f)
+        {
+            return s;
+        }
+        for (i, &vr) in vrs.iter().enumerate() {
+            put(i, self.values[vr as usize]);
+        }
+        Status::Ok
+    }
+
+    fn check_vr(vr: u32, ty: VarType) -> Result<&'static Variable, String> {
+        match var_of::<M>(vr) {
+            None => Err(format!(
+                "unknown value reference (this FMU has value references 0..{})",
+                M::variables().len().saturating_sub(1)
+            )),
+            Some(v) if v.ty != ty => Err(format!(
+                "is the {} variable {}, not a {}",
+                v.ty.element(),
+                v.name,
+                ty.element()
+            )),
+            Some(v) => Ok(v),
+        }
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        self.get_values(Func::GetReal, VarType::Real, vrs, |i, v| out[i] = v)
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        self.get_values(Func::GetInteger, VarType::Integer, vrs, |i, v| out[i] = v as i32)
+    }
+
+    /// Booleans as `fmi2Boolean` (1 or 0).
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        self.get_values(Func::GetBoolean, VarType::Boolean, vrs, |i, v| out[i] = i32::from(v != 0.0))
+    }
+
+    /// `fmi2GetString`: this project's FMUs have no String variables, so only an empty
+    /// request succeeds.
+    pub fn get_string_count(&mut self, vrs: &[u32]) -> Status {
+        const F: Func = Func::GetString;
+        if let Err(s) = self.guard(F) {
+            return s;
+        }
+        match vrs.first() {
+            None => Status::Ok,
+            Some(vr) => self.fail(F, &format!("vr[0] = {vr}: this FMU has no String variables")),
+        }
+    }
+
+    // ---- set -------------------------------------------------------------------------
+
+    /// Checks that `v` may be set now, and that `value` is acceptable for it.
+    fn check_set(&self, v: &Variable, value: f64) -> Result<(), String> {
+        let when = match (v.causality, v.variability) {
+            (Causality::Input, _) => INST | INIT | STEP,
+            (Causality::Parameter, Variability::Tunable) => INST | INIT | STEP,
+            (Causality::Parameter, Variability::Fixed) => INST | INIT,
+            _ => 0,
+        };
+        if when == 0 {
+            return Err(format!(
+                "{} is a {} {} variable and cannot be set",
+                v.name,
+                v.variability.as_str(),
+                v.causality.as_str()
+            ));
+        }
+        if when & self.mode.bit() == 0 {
+            return Err(format!(
+                "{} ({} {}) cannot be set in state {} (only before fmi2ExitInitializationMode)",
+                v.name,
+                v.variability.as_str(),
+                v.causality.as_str(),
+                self.mode.name()
+            ));
+        }
+        if !value.is_finite() {
+            return Err(format!("{} = {value} is not finite (t = {})", v.name, self.time));
+        }
+        if let Some(lo) = v.min
+            && value < lo
+        {
+            return Err(format!("{} = {value} is below its min = {lo} (t = {})", v.name, self.time));
+        }
+        if let Some(hi) = v.max
+            && value > hi
+        {
+            return Err(format!("{} = {value} is above its max = {hi} (t = {})", v.name, self.time));
+        }
+        Ok(())
+    }
+
+    fn set_values(&mut self, f: Func, ty: VarType, vrs: &[u32], get: impl Fn(usize) -> f64) -> Status {
+        if let Err(s) = self.guard(f) {
+            return s;
+        }
+        // Validate everything first, so that a refused call writes nothing.
+        for (i, &vr) in vrs.iter().enumerate() {
+            let checked = Self::check_vr(vr, ty).and_then(|v| self.check_set(v, get(i)));
+            if let Err(msg) = checked {
+                return self.fail(f, &format!("vr[{i}] = {vr}: {msg}"));
+            }
+        }
+        let mut changed = false;
+        for (i, &vr) in vrs.iter().enumerate() {
+            let slot = &mut self.values[vr as usize];
+            let new = get(i);
+            if slot.to_bits() != new.to_bits() {
+                *slot = new;
+                changed = true;
+            }
+        }
+        if changed {
+            self.outputs_stale = true;
+        }
+        if self.logs_calls() {
+            let list: Vec<String> =
+                vrs.iter().enumerate().map(|(i, &vr)| format!("{} = {}", M::variables()[vr as usize].name, get(i))).collect();
+            self.log(Status::Ok, Category::Calls, &format!("{}: {}", f.name(), list.join(", ")));
+        }
+        Status::Ok
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+        self.set_values(Func::SetReal, VarType::Real, vrs, |i| values[i])
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        self.set_values(Func::SetInteger, VarType::Integer, vrs, |i| f64::from(values[i]))
+    }
+
+    /// Booleans: any nonzero `fmi2Boolean` is true (C convention).
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        self.set_values(Func::SetBoolean, VarType::Boolean, vrs, |i| if values[i] != 0 { 1.0 } else { 0.0 })
+    }
+
+    pub fn set_string_count(&mut self, vrs: &[u32]) -> Status {
+        const F: Func = Func::SetString;
+        if let Err(s) = self.guard(F) {
+            return s;
+        }
+        match vrs.first() {
+            None => Status::Ok,
+            Some(vr) => self.fail(F, &format!("vr[0] = {vr}: this FMU has no String variables")),
+        }
+    }
+
+    // ---- step ------------------------------------------------------------------------
+
+    /// `fmi2DoStep`. Accepts any `h > 0` (sub-stepping is the model's job), checks the
+    /// communication point against the FMU's time with a relative tolerance, tolerates a
+    /// slight overshoot of the stop time, rolls back and refuses a step whose states or
+    /// outputs are not finite. Afterwards the outputs describe `t + h`.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Status {
+        const F: Func = Func::DoStep;
+        if let Err(s) = self.guard(F) {
+            return s;
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return self.fail(F, &format!("communicationStepSize = {h} must be finite and > 0 (t = {})", self.time));
+        }
+        if !t.is_finite() || !times_match(t, self.time) {
+            return self.fail(
+                F,
+                &format!(
+                    "currentCommunicationPoint = {t} does not match the FMU's time {} (relative tolerance {TIME_REL_TOL:e}); this FMU cannot go back in time or skip ahead",
+                    self.time
+                ),
+            );
+        }
+        if let Some(stop) = self.stop_time
+            && !times_match(t + h, stop)
+            && t + h > stop
+        {
+            return self.fail(
+                F,
+                &format!("currentCommunicationPoint + communicationStepSize = {} exceeds stopTime = {stop}", t + h),
+            );
+        }
+        if let Err(msg) = M::check_values(&self.values) {
+            return self.fail(F, &format!("{msg} (t = {t})"));
+        }
+        let Some(model) = self.model.as_mut() else {
+            return self.fail(F, "internal: no model in StepComplete");
+        };
+        let backup = model.clone();
+        let result = model.do_step(&self.values, t, h);
+        let bad_state = model.states().iter().position(|x| !x.is_finite());
+        match (result, bad_state) {
+            (Ok(()), None) => {}
+            (Err(e), _) => {
+                *model = backup;
+                return self.fail(F, &format!("step from t = {t} with h = {h} failed: {e}; the state at t = {t} is kept"));
+            }
+            (Ok(()), Some(i)) => {
+                let value = model.states()[i];
+                *model = backup;
+                let name = M::state_names().get(i).copied().unwrap_or("?");
+                return self.fail(
+                    F,
+                    &format!(
+                        "state {name} became {value} during the step from t = {t} to {} (inputs too large or the internal step too long?); the state at t = {t} is kept",
+                        t + h
+                    ),
+                );
+            }
+        }
+        self.time = t + h;
+        self.outputs_stale = true;
+        if let Err(s) = self.refresh_outputs(F) {
+            return s;
+        }
+        self.last_successful_time = self.time;
+        Status::Ok
+    }
+
+    // ---- status ----------------------------------------------------------------------
+
+    pub fn get_real_status(&mut self, kind: StatusKind) -> Result<f64, Status> {
+        const F: Func = Func::GetRealStatus;
+        self.guard(F)?;
+        match kind {
+            StatusKind::LastSuccessfulTime => Ok(self.last_successful_time),
+            other => Err(self.status_kind_refused(F, other)),
+        }
+    }
+
+    pub fn get_boolean_status(&mut self, kind: StatusKind) -> Result<bool, Status> {
+        const F: Func = Func::GetBooleanStatus;
+        self.guard(F)?;
+        match kind {
+            // The FMU never asks the master to end the run on its own.
+            StatusKind::Terminated => Ok(false),
+            other => Err(self.status_kind_refused(F, other)),
+        }
+    }
+
+    /// `fmi2GetStatus`, `fmi2GetIntegerStatus`, `fmi2GetStringStatus`: no status kind is
+    /// defined for them outside asynchronous steps, which this FMU does not do.
+    pub fn get_other_status(&mut self, f: Func, kind: StatusKind) -> Status {
+        if let Err(s) = self.guard(f) {
+            return s;
+        }
+        self.status_kind_refused(f, kind)
+    }
+
+    fn status_kind_refused(&mut self, f: Func, kind: StatusKind) -> Status {
+        self.fail(
+            f,
+            &format!(
+                "status kind {kind:?} is not available: fmi2DoStep never returns fmi2Pending here (canRunAsynchronuously = false)"
+            ),
+        )
+    }
+
+    /// Refuses a function for a capability the model description declares false.
+    pub fn unsupported(&mut self, f: Func, why: &str) -> Status {
+        if let Err(s) = self.guard(f) {
+            return s;
+        }
+        self.fail(f, why)
+    }
+}
+
+/// The message of a panic payload, for the log.
+pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    let text = if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "panic with a non-string payload".to_string()
+    };
+    escape_percent(&format!("panic: {text}"))
+}

@@ -1,0 +1,73 @@
+//! The FMI 2.0 Co-Simulation layer shared by this project's FMUs.
+//!
+//! A model crate implements [`Model`] (its equations and its variable table) and calls
+//! [`export_fmi2!`] once; this crate supplies everything else: the C ABI with panic
+//! catching and pointer checks ([`ffi`], the only module with `unsafe`), the state machine
+//! with its table of allowed states per function ([`instance`]), logging through the
+//! host's callback ([`logging`]), variable access by value reference, the resource URI
+//! parser ([`uri`]) and the `modelDescription.xml` emitter with the GUID derived from it
+//! ([`xml`]).
+//!
+//! There is no process-global mutable state: everything lives in the boxed instance that
+//! `fmi2Instantiate` returns.
+
+#![deny(unsafe_code)]
+
+pub mod ffi;
+pub mod instance;
+pub mod logging;
+pub mod uri;
+pub mod vars;
+pub mod xml;
+
+pub use instance::{Instance, Mode, Status};
+pub use logging::Logger;
+pub use vars::*;
+
+/// What a model crate provides. The runtime owns the values of all variables (one `f64`
+/// slot per table entry, indexed by value reference) and the model owns its states.
+///
+/// Contract:
+/// - `new` builds the model (its initial states) from the current values of the
+///   parameters and inputs at `start_time`. It is called during Initialization Mode
+///   whenever outputs are read after a change, and at `fmi2ExitInitializationMode`; it must
+///   be cheap and must not keep references.
+/// - `do_step` advances the states from `t` to `t + h` with the inputs in `values` held
+///   constant. It must not allocate. It reads parameters from `values` on every call, so a
+///   tunable parameter set between steps takes effect at the next step.
+/// - `outputs` writes every output (and calculated local) into `values` for time `t` from
+///   the states and the current inputs and parameters.
+/// - `states` / `set_states` expose the continuous and discrete states as plain numbers,
+///   for the finiteness check after each step and for FMU state save/restore.
+pub trait Model: Sized + Send + Clone + 'static {
+    /// Static facts of the model description.
+    const INFO: ModelInfo;
+    /// The variable table (vr = index).
+    fn variables() -> &'static [Variable];
+    /// Names of the entries of [`Model::states`], for error messages.
+    fn state_names() -> &'static [&'static str];
+    /// Builds the model at `start_time` from the values of parameters and inputs.
+    fn new(values: &[f64], start_time: f64) -> Result<Self, String>;
+    /// Advances the states from `t` to `t + h`, inputs held.
+    fn do_step(&mut self, values: &[f64], t: f64, h: f64) -> Result<(), String>;
+    /// Writes the outputs for time `t` into `values`.
+    fn outputs(&self, values: &mut [f64], t: f64);
+    /// The states as numbers.
+    fn states(&self) -> &[f64];
+    /// Replaces the states (same length as [`Model::states`]).
+    fn set_states(&mut self, states: &[f64]);
+    /// Checks the values of parameters before the model is built or stepped, beyond the
+    /// per-variable min/max the runtime checks itself. Default: no further check.
+    fn check_values(_values: &[f64]) -> Result<(), String> {
+        Ok(())
+    }
+}
+
+/// The default start values of a model (the `start` of every variable with one, 0
+/// otherwise), indexed by value reference.
+pub fn start_values<M: Model>() -> Vec<f64> {
+    M::variables()
+        .iter()
+        .map(|v| if v.has_start() { v.start } else { 0.0 })
+        .collect()
+}

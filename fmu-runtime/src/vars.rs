@@ -1,0 +1,451 @@
+//! The typed variable table: the one source of truth for an FMU's variables.
+//!
+//! Each FMU crate declares one `&'static [Variable]` table. The runtime uses it for
+//! value-reference lookup, type/causality/variability checks, start values (the binary's
+//! defaults) and the `modelDescription.xml` emitter; nothing about a variable is written
+//! twice.
+
+/// FMI 2.0 base type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+}
+
+impl VarType {
+    pub fn element(self) -> &'static str {
+        match self {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+        }
+    }
+}
+
+/// FMI 2.0 causality (the subset a co-simulation slave of this project uses).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+    Local,
+}
+
+impl Causality {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+        }
+    }
+}
+
+/// FMI 2.0 variability.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+impl Variability {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+impl Initial {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Approx => "approx",
+            Initial::Calculated => "calculated",
+        }
+    }
+}
+
+/// Output dependencies for `ModelStructure/Outputs` (FMI 2.0 §2.2.8).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dependencies {
+    /// Not an output (or not listed).
+    NotApplicable,
+    /// Depends on no input: only on states, time and parameters (`dependencies=""`).
+    StatesOnly,
+    /// Direct feedthrough from exactly these inputs (by variable name).
+    Inputs(&'static [&'static str]),
+}
+
+/// One scalar variable of the model description.
+///
+/// `vr` is the value reference; every variable of one FMU has a distinct `vr` whatever its
+/// type, and the runtime stores every value in one `f64` slot indexed by its position in
+/// the table (Integer and Boolean values are exactly representable in `f64`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Variable {
+    pub name: &'static str,
+    pub vr: u32,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None` writes no `initial` attribute (mandatory for inputs).
+    pub initial: Option<Initial>,
+    /// Start value (the binary's default). Ignored (and not written) for
+    /// `initial="calculated"`. Booleans: 0.0 or 1.0.
+    pub start: f64,
+    pub unit: Option<&'static str>,
+    pub display_unit: Option<&'static str>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: &'static str,
+    pub dependencies: Dependencies,
+}
+
+impl Variable {
+    /// Whether the variable has a `start` attribute in the model description.
+    pub fn has_start(&self) -> bool {
+        !matches!(self.initial, Some(Initial::Calculated))
+    }
+}
+
+/// A unit and its SI base-unit exponents and factor, for `UnitDefinitions`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UnitDef {
+    pub name: &'static str,
+    /// Exponents of kg, m, s, A, K, mol, cd, rad.
+    pub base: [i32; 8],
+    pub factor: f64,
+    /// Display units of this unit: (name, factor) with display = factor * value.
+    pub display: &'static [(&'static str, f64)],
+}
+
+/// The units this project uses. One table for both FMUs; each model description declares
+/// only those its variables use.
+pub const UNITS: &[UnitDef] = &[
+    UnitDef { name: "m", base: [0, 1, 0, 0, 0, 0, 0, 0], factor: 1.0, display: &[] },
+    UnitDef { name: "s", base: [0, 0, 1, 0, 0, 0, 0, 0], factor: 1.0, display: &[] },
+    UnitDef { name: "kg", base: [1, 0, 0, 0, 0, 0, 0, 0], factor: 1.0, display: &[] },
+    UnitDef { name: "m/s", base: [0, 1, -1, 0, 0, 0, 0, 0], factor: 1.0, display: &[] },
+    UnitDef { name: "m/s2", base: [0, 1, -2, 0, 0, 0, 0, 0], factor: 1.0, display: &[] },
+    UnitDef { name: "N", base: [1, 1, -2, 0, 0, 0, 0, 0], factor: 1.0, display: &[] },
+    UnitDef { name: "N.m", base: [1, 2, -2, 0, 0, 0, 0, 0], factor: 1.0, display: &[] },
+    UnitDef { name: "N.m.s", base: [1, 2, -1, 0, 0, 0, 0, 0], factor: 1.0, display: &[] },
+    UnitDef { name: "kg.m2", base: [1, 2, 0, 0, 0, 0, 0, 0], factor: 1.0, display: &[] },
+    UnitDef {
+        name: "rad",
+        base: [0, 0, 0, 0, 0, 0, 0, 1],
+        factor: 1.0,
+        display: &[("deg", 57.295_779_513_082_32)],
+    },
+    UnitDef {
+        name: "rad/s",
+        base: [0, 0, -1, 0, 0, 0, 0, 1],
+        factor: 1.0,
+        display: &[("deg/s", 57.295_779_513_082_32)],
+    },
+    UnitDef {
+        name: "rad/s2",
+        base: [0, 0, -2, 0, 0, 0, 0, 1],
+        factor: 1.0,
+        display: &[("deg/s2", 57.295_779_513_082_32)],
+    },
+    UnitDef { name: "1/s", base: [0, 0, -1, 0, 0, 0, 0, 0], factor: 1.0, display: &[] },
+    UnitDef { name: "rad/m", base: [0, -1, 0, 0, 0, 0, 0, 1], factor: 1.0, display: &[] },
+];
+
+/// Looks a unit up in [`UNITS`].
+pub fn unit_def(name: &str) -> Option<&'static UnitDef> {
+    UNITS.iter().find(|u| u.name == name)
+}
+
+/// A log category declared in `LogCategories`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LogCategory {
+    pub name: &'static str,
+    pub description: &'static str,
+}
+
+/// The log categories of every FMU of this project (index = [`Category`] discriminant).
+pub const LOG_CATEGORIES: &[LogCategory] = &[
+    LogCategory { name: "logStatusError", description: "Errors: calls that return fmi2Error or fmi2Fatal, with the reason" },
+    LogCategory { name: "logStatusWarning", description: "Warnings: calls that return fmi2Warning, with the reason" },
+    LogCategory { name: "logEvents", description: "Life-cycle events: instantiation, initialization, reset, termination, state save/restore" },
+    LogCategory { name: "logCalls", description: "Every FMI function call with its arguments (verbose)" },
+];
+
+/// Index into [`LOG_CATEGORIES`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(usize)]
+pub enum Category {
+    Error = 0,
+    Warning = 1,
+    Events = 2,
+    Calls = 3,
+}
+
+impl Category {
+    pub fn name(self) -> &'static str {
+        LOG_CATEGORIES[self as usize].name
+    }
+}
+
+/// The `DefaultExperiment` of a model description.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub tolerance: f64,
+    pub step_size: f64,
+}
+
+/// Static facts about one FMU, besides its variables.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModelInfo {
+    /// `modelName`, `modelIdentifier` and the shared library's stem.
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub author: &'static str,
+    pub version: &'static str,
+    pub copyright: &'static str,
+    pub license: &'static str,
+    pub default_experiment: DefaultExperiment,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+}
+
+/// Checks a variable table for the rules the runtime and the emitter rely on. Returns the
+/// list of problems (empty when the table is sound). Used by unit tests of every FMU.
+pub fn check_table(vars: &[Variable]) -> Vec<String> {
+    use Causality as C;
+    use Variability as V;
+    let mut problems = Vec::new();
+    for (i, v) in vars.iter().enumerate() {
+        if v.vr as usize != i {
+            problems.push(format!("{}: vr {} is not its table index {}", v.name, v.vr, i));
+        }
+        if vars[..i].iter().any(|w| w.name == v.name) {
+            problems.push(format!("{}: duplicate name", v.name));
+        }
+        if v.description.is_empty() {
+            problems.push(format!("{}: no description", v.name));
+        }
+        let legal = match (v.causality, v.variability) {
+            (C::Parameter, V::Fixed | V::Tunable) => matches!(v.initial, Some(Initial::Exact)),
+            (C::Input, V::Continuous | V::Discrete) => v.initial.is_none(),
+            (C::Output, V::Continuous | V::Discrete) => v.initial.is_some(),
+            (C::Output, V::Constant) => matches!(v.initial, Some(Initial::Exact)),
+            (C::Local, _) => true,
+            _ => false,
+        };
+        if !legal {
+            problems.push(format!(
+                "{}: illegal causality/variability/initial {:?}/{:?}/{:?}",
+                v.name, v.causality, v.variability, v.initial
+            ));
+        }
+        if v.ty == VarType::Real && v.variability == V::Continuous && v.causality == C::Input {
+            // fine
+        } else if v.ty != VarType::Real && v.variability == V::Continuous {
+            problems.push(format!("{}: only Real variables may be continuous", v.name));
+        }
+        if let Some(u) = v.unit
+            && unit_def(u).is_none()
+        {
+            problems.push(format!("{}: unit {u} not in UNITS", v.name));
+        }
+        if let (Some(d), Some(u)) = (v.display_unit, v.unit) {
+            let ok = unit_def(u).is_some_and(|ud| ud.display.iter().any(|(n, _)| *n == d));
+            if !ok {
+                problems.push(format!("{}: display unit {d} not declared under {u}", v.name));
+            }
+        }
+        if v.has_start() && !v.start.is_finite() {
+            problems.push(format!("{}: start value not finite", v.name));
+        }
+        if let (Some(lo), true) = (v.min, v.has_start())
+            && v.start < lo
+        {
+            problems.push(format!("{}: start {} below min {lo}", v.name, v.start));
+        }
+        if let (Some(hi), true) = (v.max, v.has_start())
+            && v.start > hi
+        {
+            problems.push(format!("{}: start {} above max {hi}", v.name, v.start));
+        }
+        match (v.causality, v.dependencies) {
+            (C::Output, Dependencies::NotApplicable) => {
+                problems.push(format!("{}: output without declared dependencies", v.name))
+            }
+            (C::Output, Dependencies::Inputs(deps)) => {
+                for d in deps {
+                    match vars.iter().find(|w| w.name == *d) {
+                        Some(w) if w.causality == C::Input => {}
+                        _ => problems.push(format!("{}: dependency {d} is not an input", v.name)),
+                    }
+                }
+            }
+            (C::Output, Dependencies::StatesOnly) => {}
+            (_, Dependencies::NotApplicable) => {}
+            _ => problems.push(format!("{}: dependencies on a non-output", v.name)),
+        }
+    }
+    problems
+}
+
+impl Variable {
+    /// A template with every optional field empty; the builders below fill it in.
+    pub const fn new(
+        name: &'static str,
+        ty: VarType,
+        causality: Causality,
+        variability: Variability,
+        description: &'static str,
+    ) -> Self {
+        let initial = match causality {
+            Causality::Input => None,
+            Causality::Output | Causality::Local => Some(Initial::Calculated),
+            Causality::Parameter => Some(Initial::Exact),
+        };
+        let dependencies = match causality {
+            Causality::Output => Dependencies::StatesOnly,
+            _ => Dependencies::NotApplicable,
+        };
+        Variable {
+            name,
+            vr: 0,
+            ty,
+            causality,
+            variability,
+            initial,
+            start: 0.0,
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description,
+            dependencies,
+        }
+    }
+
+    /// A continuous Real input with a start value.
+    pub const fn input(name: &'static str, start: f64, unit: Option<&'static str>, description: &'static str) -> Self {
+        let mut v = Self::new(name, VarType::Real, Causality::Input, Variability::Continuous, description);
+        v.start = start;
+        v.unit = unit;
+        v
+    }
+
+    /// A continuous Real output (initial = calculated), depending on states only until
+    /// [`Variable::depends_on`] says otherwise.
+    pub const fn output(name: &'static str, unit: Option<&'static str>, description: &'static str) -> Self {
+        let mut v = Self::new(name, VarType::Real, Causality::Output, Variability::Continuous, description);
+        v.unit = unit;
+        v
+    }
+
+    /// A Real parameter (initial = exact).
+    pub const fn parameter(
+        name: &'static str,
+        variability: Variability,
+        start: f64,
+        unit: Option<&'static str>,
+        description: &'static str,
+    ) -> Self {
+        let mut v = Self::new(name, VarType::Real, Causality::Parameter, variability, description);
+        v.start = start;
+        v.unit = unit;
+        v
+    }
+
+    /// A Boolean parameter (initial = exact).
+    pub const fn bool_parameter(name: &'static str, variability: Variability, start: bool, description: &'static str) -> Self {
+        let mut v = Self::new(name, VarType::Boolean, Causality::Parameter, variability, description);
+        v.start = if start { 1.0 } else { 0.0 };
+        v
+    }
+
+    /// Sets `displayUnit`.
+    pub const fn display(mut self, display_unit: &'static str) -> Self {
+        self.display_unit = Some(display_unit);
+        self
+    }
+
+    /// Sets `min` and `max`.
+    pub const fn range(mut self, min: Option<f64>, max: Option<f64>) -> Self {
+        self.min = min;
+        self.max = max;
+        self
+    }
+
+    /// Declares the inputs an output depends on directly.
+    pub const fn depends_on(mut self, inputs: &'static [&'static str]) -> Self {
+        self.dependencies = Dependencies::Inputs(inputs);
+        self
+    }
+
+    /// Changes the type (for discrete Boolean/Integer outputs).
+    pub const fn discrete(mut self, ty: VarType) -> Self {
+        self.ty = ty;
+        self.variability = Variability::Discrete;
+        self
+    }
+}
+
+const fn str_eq(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+/// The index (= value reference) of a variable, evaluated at compile time: a misspelled
+/// name fails the build.
+pub const fn index_of(vars: &[Variable], name: &str) -> usize {
+    let mut i = 0;
+    while i < vars.len() {
+        if str_eq(vars[i].name, name) {
+            return i;
+        }
+        i += 1;
+    }
+    panic!("no variable of that name in the table")
+}
+
+/// Copies a table into an array and numbers the value references by position.
+pub const fn numbered<const N: usize>(vars: &[Variable]) -> [Variable; N] {
+    assert!(vars.len() == N);
+    let mut out = [vars[0]; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = vars[i];
+        out[i].vr = i as u32;
+        i += 1;
+    }
+    out
+}
