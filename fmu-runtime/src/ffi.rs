@@ -545,7 +545,7 @@ pub unsafe fn model_exchange_only<M: Model>(c: fmi2Component, name: &str) -> fmi
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
-        mod fmi2_exports {
+        pub mod fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
             use super::*;
             use $crate::ffi::*;

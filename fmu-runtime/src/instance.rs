@@ -841,3 +841,7 @@ pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     };
     escape_percent(&format!("panic: {text}"))
 }
+
+#[cfg(test)]
+#[path = "instance_tests.rs"]
+mod tests;

@@ -1,0 +1,337 @@
+//! State-machine tests with a toy model: x' = -k x + u, y = x + u (direct feedthrough),
+//! integrated exactly, so every expected value is a closed form.
+
+use std::sync::{Arc, Mutex};
+
+use super::*;
+use crate::vars::{DefaultExperiment, ModelInfo, Variability, Variable, numbered};
+
+#[derive(Clone, Debug)]
+struct Toy {
+    x: [f64; 1],
+}
+
+const RAW: &[Variable] = &[
+    Variable::input("u", 0.0, None, "input"),
+    Variable::output("y", None, "x + u").depends_on(&["u"]),
+    Variable::output("x", None, "state"),
+    Variable::parameter("k", Variability::Tunable, 1.0, Some("1/s"), "decay rate").range(Some(0.0), Some(1e6)),
+    Variable::parameter("x0", Variability::Fixed, 2.0, None, "initial state"),
+];
+static VARS: [Variable; 5] = numbered::<5>(RAW);
+const U: u32 = 0;
+const Y: u32 = 1;
+const X: u32 = 2;
+const K: u32 = 3;
+const X0: u32 = 4;
+
+impl Model for Toy {
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "Toy",
+        description: "toy",
+        author: "",
+        version: "0",
+        copyright: "",
+        license: "",
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 0.1 },
+        can_get_and_set_fmu_state: false,
+        can_serialize_fmu_state: false,
+    };
+    fn variables() -> &'static [Variable] {
+        &VARS
+    }
+    fn state_names() -> &'static [&'static str] {
+        &["x"]
+    }
+    fn new(values: &[f64], _t: f64) -> Result<Self, String> {
+        Ok(Toy { x: [values[X0 as usize]] })
+    }
+    fn do_step(&mut self, values: &[f64], _t: f64, h: f64) -> Result<(), String> {
+        let (k, u) = (values[K as usize], values[U as usize]);
+        // Exact solution of x' = -k x + u over h (k > 0), or x + u h for k = 0.
+        self.x[0] = if k > 0.0 { u / k + (self.x[0] - u / k) * (-k * h).exp() } else { self.x[0] + u * h };
+        Ok(())
+    }
+    fn outputs(&self, values: &mut [f64], _t: f64) {
+        values[X as usize] = self.x[0];
+        values[Y as usize] = self.x[0] + values[U as usize];
+    }
+    fn states(&self) -> &[f64] {
+        &self.x
+    }
+    fn set_states(&mut self, s: &[f64]) {
+        self.x.copy_from_slice(s);
+    }
+}
+
+type Log = Arc<Mutex<Vec<(Status, Category, String)>>>;
+
+struct Recorder(Log);
+impl Logger for Recorder {
+    fn log(&self, status: Status, category: Category, message: &str) {
+        self.0.lock().unwrap().push((status, category, message.to_string()));
+    }
+}
+
+fn new_toy() -> (Instance<Toy>, Log) {
+    let log: Log = Arc::default();
+    let guid = crate::xml::guid::<Toy>();
+    let inst = Instance::<Toy>::instantiate("toy", true, &guid, None, Box::new(Recorder(log.clone())), false)
+        .expect("instantiate");
+    (inst, log)
+}
+
+fn last_error(log: &Log) -> String {
+    log.lock().unwrap().iter().rev().find(|e| e.0 == Status::Error).map(|e| e.2.clone()).unwrap_or_default()
+}
+
+fn in_mode(mode: Mode) -> (Instance<Toy>, Log) {
+    let (mut i, log) = new_toy();
+    match mode {
+        Mode::Instantiated => {}
+        Mode::InitializationMode => assert_eq!(i.enter_initialization_mode(), Status::Ok),
+        Mode::StepComplete | Mode::Terminated | Mode::Error => {
+            assert_eq!(i.enter_initialization_mode(), Status::Ok);
+            assert_eq!(i.exit_initialization_mode(), Status::Ok);
+            if mode == Mode::Terminated {
+                assert_eq!(i.terminate(), Status::Ok);
+            }
+            if mode == Mode::Error {
+                assert_eq!(i.do_step(0.0, -1.0), Status::Error);
+            }
+        }
+        Mode::Fatal => i.poison(Func::DoStep, "test"),
+    }
+    assert_eq!(i.mode(), mode);
+    (i, log)
+}
+
+/// Every function with a direct method, called in every state: refused exactly where the
+/// table says so, with a message naming the function and the state.
+#[test]
+fn allowed_states_table_is_enforced() {
+    type Call = fn(&mut Instance<Toy>) -> Status;
+    let calls: &[(Func, Call)] = &[
+        (Func::SetupExperiment, |i| i.setup_experiment(None, 0.0, None)),
+        (Func::EnterInitializationMode, |i| i.enter_initialization_mode()),
+        (Func::ExitInitializationMode, |i| i.exit_initialization_mode()),
+        (Func::Terminate, |i| i.terminate()),
+        (Func::Reset, |i| i.reset()),
+        (Func::GetReal, |i| i.get_real(&[X], &mut [0.0])),
+        (Func::SetReal, |i| i.set_real(&[U], &[0.5])),
+        (Func::DoStep, |i| {
+            let t = i.time();
+            i.do_step(t, 0.1)
+        }),
+        (Func::SetDebugLogging, |i| i.set_debug_logging(false, &[])),
+    ];
+    for &mode in &Mode::ALL {
+        for (f, call) in calls {
+            let (mut inst, log) = in_mode(mode);
+            let status = call(&mut inst);
+            let allowed = f.allowed() & mode.bit() != 0;
+            assert_eq!(status == Status::Ok, allowed, "{} in {}: {status:?}", f.name(), mode.name());
+            if !allowed {
+                let msg = last_error(&log);
+                assert!(msg.starts_with(f.name()) && msg.contains(mode.name()), "{msg}");
+            }
+        }
+    }
+}
+
+#[test]
+fn an_error_is_a_state_that_only_reset_leaves() {
+    let (mut i, log) = in_mode(Mode::StepComplete);
+    assert_eq!(i.do_step(0.5, 0.1), Status::Error);
+    assert!(last_error(&log).contains("currentCommunicationPoint = 0.5 does not match the FMU's time 0"));
+    assert_eq!(i.mode(), Mode::Error);
+    assert_eq!(i.do_step(0.0, 0.1), Status::Error);
+    assert_eq!(i.set_real(&[U], &[1.0]), Status::Error);
+    let mut y = [0.0];
+    assert_eq!(i.get_real(&[X], &mut y), Status::Ok, "getters work in Error, for diagnosis");
+    assert_eq!(y[0], 2.0);
+    assert_eq!(i.reset(), Status::Ok);
+    assert_eq!(i.mode(), Mode::Instantiated);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    assert_eq!(i.do_step(0.0, 0.1), Status::Ok);
+}
+
+#[test]
+fn fatal_only_frees() {
+    let (mut i, log) = in_mode(Mode::Fatal);
+    assert_eq!(i.reset(), Status::Error);
+    assert_eq!(i.mode(), Mode::Fatal);
+    assert!(log.lock().unwrap().iter().any(|e| e.0 == Status::Fatal && e.2.contains("fmi2DoStep: internal error (test)")));
+}
+
+#[test]
+fn steps_follow_the_closed_form_and_outputs_describe_t_plus_h() {
+    let (mut i, _) = new_toy();
+    assert_eq!(i.setup_experiment(None, 1.0, Some(2.0)), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.set_real(&[U, K], &[0.5, 2.0]), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    let n = 10;
+    let h = 0.1;
+    for s in 0..n {
+        assert_eq!(i.do_step(1.0 + s as f64 * h, h), Status::Ok);
+    }
+    let mut out = [0.0; 2];
+    assert_eq!(i.get_real(&[X, Y], &mut out), Status::Ok);
+    // x(t) = u/k + (x0 - u/k) e^{-k t} with t = 1 s; the exact step composes to it up to
+    // rounding (10 products of exponentials: a few ulp).
+    let exact = 0.25 + (2.0 - 0.25) * (-2.0f64).exp();
+    assert!((out[0] - exact).abs() < 1e-14, "{} vs {exact}", out[0]);
+    assert_eq!(out[1], out[0] + 0.5);
+    assert_eq!(i.get_real_status(StatusKind::LastSuccessfulTime), Ok(2.0));
+    assert_eq!(i.get_boolean_status(StatusKind::Terminated), Ok(false));
+}
+
+#[test]
+fn outputs_in_initialization_mode_reflect_what_was_just_set() {
+    let (mut i, _) = in_mode(Mode::InitializationMode);
+    let mut y = [0.0];
+    assert_eq!(i.get_real(&[Y], &mut y), Status::Ok);
+    assert_eq!(y[0], 2.0);
+    assert_eq!(i.set_real(&[X0, U], &[3.0, 1.0]), Status::Ok);
+    assert_eq!(i.get_real(&[Y], &mut y), Status::Ok);
+    assert_eq!(y[0], 4.0);
+}
+
+#[test]
+fn direct_feedthrough_outputs_follow_inputs_between_steps() {
+    let (mut i, _) = in_mode(Mode::StepComplete);
+    let mut y = [0.0];
+    assert_eq!(i.set_real(&[U], &[1.5]), Status::Ok);
+    assert_eq!(i.get_real(&[Y], &mut y), Status::Ok);
+    assert_eq!(y[0], 3.5);
+}
+
+#[test]
+fn fixed_parameters_are_refused_after_initialization_tunable_ones_take_effect() {
+    let (mut i, log) = in_mode(Mode::StepComplete);
+    assert_eq!(i.set_real(&[K], &[0.0]), Status::Ok);
+    assert_eq!(i.set_real(&[U], &[1.0]), Status::Ok);
+    assert_eq!(i.do_step(0.0, 0.5), Status::Ok);
+    let mut x = [0.0];
+    i.get_real(&[X], &mut x);
+    assert_eq!(x[0], 2.5, "k = 0 took effect at the next step: x = x0 + u h");
+    assert_eq!(i.set_real(&[X0], &[1.0]), Status::Error);
+    assert!(last_error(&log).contains("x0 (fixed parameter) cannot be set in state StepComplete"), "{}", last_error(&log));
+}
+
+#[test]
+fn refused_array_writes_change_nothing() {
+    for bad in [f64::NAN, f64::INFINITY, -1.0, 2e6] {
+        let (mut i, log) = in_mode(Mode::StepComplete);
+        assert_eq!(i.set_real(&[U, K], &[7.0, bad]), Status::Error);
+        let msg = last_error(&log);
+        assert!(msg.contains("vr[1] = 3: k = "), "{msg}");
+        assert!(msg.contains("t = 0"), "{msg}");
+        assert_eq!(i.values()[U as usize], 0.0, "the valid element before the bad one was not written");
+        assert_eq!(i.values()[K as usize], 1.0);
+    }
+}
+
+#[test]
+fn unknown_and_mistyped_value_references_are_refused() {
+    let (mut i, log) = in_mode(Mode::StepComplete);
+    assert_eq!(i.get_real(&[99], &mut [0.0]), Status::Error);
+    assert!(last_error(&log).contains("vr[0] = 99: unknown value reference (this FMU has value references 0..4)"));
+    let (mut i, log) = in_mode(Mode::StepComplete);
+    assert_eq!(i.get_integer(&[X], &mut [0]), Status::Error);
+    assert!(last_error(&log).contains("is the Real variable x, not a Integer"), "{}", last_error(&log));
+    let (mut i, _) = in_mode(Mode::StepComplete);
+    assert_eq!(i.set_real(&[Y], &[1.0]), Status::Error, "outputs cannot be set");
+    let (mut i, _) = in_mode(Mode::StepComplete);
+    assert_eq!(i.get_string_count(&[]), Status::Ok);
+    assert_eq!(i.get_string_count(&[0]), Status::Error);
+}
+
+#[test]
+fn a_step_that_produces_non_finite_states_is_rolled_back() {
+    let (mut i, log) = in_mode(Mode::StepComplete);
+    assert_eq!(i.set_real(&[K, U], &[0.0, 1e308]), Status::Ok);
+    assert_eq!(i.do_step(0.0, 10.0), Status::Error);
+    let msg = last_error(&log);
+    assert!(msg.contains("state x became inf during the step from t = 0 to 10"), "{msg}");
+    let mut x = [0.0];
+    assert_eq!(i.get_real(&[X], &mut x), Status::Ok);
+    assert_eq!(x[0], 2.0);
+    assert_eq!(i.time(), 0.0);
+}
+
+#[test]
+fn communication_points_and_stop_time_tolerances() {
+    let (mut i, _) = new_toy();
+    i.setup_experiment(None, 0.0, Some(1.0));
+    i.enter_initialization_mode();
+    i.exit_initialization_mode();
+    // A master accumulating t += 0.1 drifts by a few ulp; that is accepted.
+    let mut t = 0.0;
+    for _ in 0..10 {
+        assert_eq!(i.do_step(t, 0.1), Status::Ok, "t = {t}");
+        t += 0.1;
+    }
+    assert_ne!(t, 1.0, "the accumulated time is not exactly 1: {t}");
+    // A slight overshoot of the stop time (rounding in the master) is accepted.
+    let (mut i, _) = new_toy();
+    i.setup_experiment(None, 0.0, Some(1.0));
+    i.enter_initialization_mode();
+    i.exit_initialization_mode();
+    assert_eq!(i.do_step(0.0, 1.0 + 1e-12), Status::Ok);
+    let (mut i, log) = new_toy();
+    i.setup_experiment(None, 0.0, Some(1.0));
+    i.enter_initialization_mode();
+    i.exit_initialization_mode();
+    assert_eq!(i.do_step(0.0, 1.001), Status::Error);
+    assert!(last_error(&log).contains("exceeds stopTime = 1"));
+}
+
+#[test]
+fn zero_and_negative_steps_are_refused() {
+    for h in [0.0, -0.1, f64::NAN, f64::INFINITY] {
+        let (mut i, log) = in_mode(Mode::StepComplete);
+        assert_eq!(i.do_step(0.0, h), Status::Error);
+        assert!(last_error(&log).contains("communicationStepSize"), "{h}");
+    }
+}
+
+#[test]
+fn wrong_guid_and_model_exchange_are_refused_with_both_values_logged() {
+    let log: Log = Arc::default();
+    assert!(Instance::<Toy>::instantiate("a", true, "{nope}", None, Box::new(Recorder(log.clone())), false).is_none());
+    let msg = last_error(&log);
+    assert!(msg.contains("fmuGUID = \"{nope}\"") && msg.contains(&crate::xml::guid::<Toy>()), "{msg}");
+    let guid = crate::xml::guid::<Toy>();
+    assert!(Instance::<Toy>::instantiate("a", false, &guid, None, Box::new(Recorder(log.clone())), false).is_none());
+    assert!(last_error(&log).contains("fmi2ModelExchange is not supported"));
+}
+
+#[test]
+fn malformed_resource_location_is_a_warning_only() {
+    let log: Log = Arc::default();
+    let guid = crate::xml::guid::<Toy>();
+    let i = Instance::<Toy>::instantiate("a", true, &guid, Some("::bad"), Box::new(Recorder(log.clone())), false);
+    assert!(i.is_some());
+    assert!(log.lock().unwrap().iter().any(|e| e.0 == Status::Warning && e.1 == Category::Warning));
+    let i = Instance::<Toy>::instantiate("a", true, &guid, Some("file:///tmp/x%20y"), Box::new(Recorder(log)), false);
+    assert_eq!(i.unwrap().resource_dir(), Some(std::path::Path::new("/tmp/x y")));
+}
+
+#[test]
+fn debug_logging_filters_by_category_and_quiet_by_default() {
+    let (mut i, log) = in_mode(Mode::StepComplete);
+    let before = log.lock().unwrap().len();
+    i.set_real(&[U], &[1.0]);
+    assert_eq!(log.lock().unwrap().len(), before, "logging off: no call log");
+    assert_eq!(i.set_debug_logging(true, &["logCalls"]), Status::Ok);
+    i.set_real(&[U], &[2.0]);
+    let last = log.lock().unwrap().last().cloned().unwrap();
+    assert_eq!((last.0, last.1), (Status::Ok, Category::Calls));
+    assert!(last.2.contains("u = 2"), "{}", last.2);
+    i.terminate();
+    assert!(log.lock().unwrap().iter().all(|e| e.1 != Category::Events || e.0 != Status::Ok || !e.2.contains("terminated")));
+    assert_eq!(i.set_debug_logging(true, &["bogus"]), Status::Error);
+}
