@@ -1,7 +1,7 @@
 //! The plant as an FMI model: the glue between the variable table and [`crate::physics`].
 
-use fmu_runtime::vars::{DefaultExperiment, ModelInfo, Variable};
 use fmu_runtime::Model;
+use fmu_runtime::vars::{DefaultExperiment, ModelInfo, Variable};
 
 use crate::physics::{self, Inputs, NX, Params};
 use crate::variables::{self as v, VARIABLES};
@@ -97,7 +97,7 @@ pub fn initial_state(values: &[f64]) -> Result<[f64; NX], String> {
     x[physics::I_POS..physics::I_POS + 3].copy_from_slice(&values[v::ETA1_0..v::ETA1_0 + 3]);
     let q: [f64; 4] = arr(values, v::Q_0);
     let norm = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
-    if !(norm > 1e-6) {
+    if norm.is_nan() || norm <= 1e-6 {
         return Err(format!("initial quaternion q_0 = {q:?} has norm {norm}, cannot be normalised"));
     }
     for k in 0..4 {

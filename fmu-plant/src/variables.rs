@@ -27,10 +27,14 @@ const fn coef(name: &'static str, start: f64, description: &'static str) -> Vari
 
 const RAW: &[Variable] = &[
     // ---- inputs ----
-    Variable::input("delta_dot_cmd[1]", 0.0, RADS, "Gimbal rate command, gimbal 1 (clamped to +-rate_max)").display("deg/s"),
-    Variable::input("delta_dot_cmd[2]", 0.0, RADS, "Gimbal rate command, gimbal 2 (clamped to +-rate_max)").display("deg/s"),
-    Variable::input("delta_dot_cmd[3]", 0.0, RADS, "Gimbal rate command, gimbal 3 (clamped to +-rate_max)").display("deg/s"),
-    Variable::input("delta_dot_cmd[4]", 0.0, RADS, "Gimbal rate command, gimbal 4 (clamped to +-rate_max)").display("deg/s"),
+    Variable::input("delta_dot_cmd[1]", 0.0, RADS, "Gimbal rate command, gimbal 1 (clamped to +-rate_max)")
+        .display("deg/s"),
+    Variable::input("delta_dot_cmd[2]", 0.0, RADS, "Gimbal rate command, gimbal 2 (clamped to +-rate_max)")
+        .display("deg/s"),
+    Variable::input("delta_dot_cmd[3]", 0.0, RADS, "Gimbal rate command, gimbal 3 (clamped to +-rate_max)")
+        .display("deg/s"),
+    Variable::input("delta_dot_cmd[4]", 0.0, RADS, "Gimbal rate command, gimbal 4 (clamped to +-rate_max)")
+        .display("deg/s"),
     Variable::input("tau_u", 2.0, Some("N"), "Propeller thrust along body x"),
     Variable::input("d_ext[1]", 0.0, NM, "Extra external torque about body x, added to d(t)"),
     Variable::input("d_ext[2]", 0.0, NM, "Extra external torque about body y, added to d(t)"),
@@ -121,9 +125,24 @@ const RAW: &[Variable] = &[
     coef("N_wp", -1.93, "N_wp (kg.m)"),
     coef("N_ur", -2.00, "N_ur (kg.m)"),
     // ---- CMG cluster ----
-    Variable::parameter("J0", Fixed, DEFAULT_J0, NMS, "Angular momentum of each gyro (see docs/MOMENTUM.md for the sizing)").range(Some(0.0), None),
+    Variable::parameter(
+        "J0",
+        Fixed,
+        DEFAULT_J0,
+        NMS,
+        "Angular momentum of each gyro (see docs/MOMENTUM.md for the sizing)",
+    )
+    .range(Some(0.0), None),
     Variable::parameter("beta", Fixed, BETA, RAD, "Pyramid skew angle, acos(1/sqrt 3)").display("deg"),
-    Variable::parameter("rate_max", Tunable, DEFAULT_RATE_MAX, RADS, "Gimbal rate limit; commands are clamped to +-rate_max").display("deg/s").range(Some(0.0), None),
+    Variable::parameter(
+        "rate_max",
+        Tunable,
+        DEFAULT_RATE_MAX,
+        RADS,
+        "Gimbal rate limit; commands are clamped to +-rate_max",
+    )
+    .display("deg/s")
+    .range(Some(0.0), None),
     // ---- disturbance d(t) = c_sig .* sign(nu2) + a_d .* sin(w_d t) (Case 1 defaults) ----
     Variable::parameter("c_sig[1]", Tunable, 0.0, NM, "Sign-disturbance amplitude, x (Case 2: 0.1)"),
     Variable::parameter("c_sig[2]", Tunable, 0.0, NM, "Sign-disturbance amplitude, y (Case 2: 0.1)"),
@@ -160,7 +179,14 @@ const RAW: &[Variable] = &[
     Variable::parameter("delta_0[3]", Fixed, 0.0, RAD, "Initial gimbal angle 3").display("deg"),
     Variable::parameter("delta_0[4]", Fixed, 0.0, RAD, "Initial gimbal angle 4").display("deg"),
     // ---- integrator ----
-    Variable::parameter("h_max", Tunable, 0.001, Some("s"), "Longest internal RK4 step; each communication step is split into ceil(H/h_max) equal steps").range(Some(1e-7), Some(1.0)),
+    Variable::parameter(
+        "h_max",
+        Tunable,
+        0.001,
+        Some("s"),
+        "Longest internal RK4 step; each communication step is split into ceil(H/h_max) equal steps",
+    )
+    .range(Some(1e-7), Some(1.0)),
 ];
 
 /// Number of variables.

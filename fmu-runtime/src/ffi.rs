@@ -54,7 +54,8 @@ pub type fmi2CallbackLogger = Option<
 >;
 pub type fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(nobj: usize, size: usize) -> *mut c_void>;
 pub type fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(obj: *mut c_void)>;
-pub type fmi2StepFinished = Option<unsafe extern "C" fn(componentEnvironment: fmi2ComponentEnvironment, status: fmi2Status)>;
+pub type fmi2StepFinished =
+    Option<unsafe extern "C" fn(componentEnvironment: fmi2ComponentEnvironment, status: fmi2Status)>;
 
 /// `fmi2CallbackFunctions`, as in `fmi2FunctionTypes.h`.
 #[repr(C)]
@@ -137,7 +138,11 @@ unsafe fn opt_str<'a>(p: fmi2String) -> Result<Option<&'a str>, String> {
 ///
 /// # Safety
 /// `c` is NULL or a pointer returned by this library's `fmi2Instantiate` and not yet freed.
-unsafe fn with_instance<M: Model>(c: fmi2Component, f: Func, body: impl FnOnce(&mut Instance<M>) -> Status) -> fmi2Status {
+unsafe fn with_instance<M: Model>(
+    c: fmi2Component,
+    f: Func,
+    body: impl FnOnce(&mut Instance<M>) -> Status,
+) -> fmi2Status {
     if c.is_null() {
         // No instance, so no logger to report through.
         return st(Status::Error);
@@ -232,11 +237,7 @@ pub unsafe fn instantiate<M: Model>(
             _ => "?".to_string(),
         };
         let logger: Box<dyn Logger> = match host_logger {
-            Some(l) => Box::new(CLogger {
-                logger: l,
-                env,
-                name: CString::new(shown_name.clone()).unwrap_or_default(),
-            }),
+            Some(l) => Box::new(CLogger { logger: l, env, name: CString::new(shown_name.clone()).unwrap_or_default() }),
             None => Box::new(NullLogger),
         };
         let refuse = |logger: &dyn Logger, why: String| {
@@ -265,7 +266,9 @@ pub unsafe fn instantiate<M: Model>(
                 logger.log(
                     Status::Warning,
                     Category::Warning,
-                    &format!("fmi2Instantiate: fmuResourceLocation is {e}; ignored, because this FMU reads no resources"),
+                    &format!(
+                        "fmi2Instantiate: fmuResourceLocation is {e}; ignored, because this FMU reads no resources"
+                    ),
                 );
                 None
             }
@@ -432,7 +435,12 @@ setter!(set_boolean, Func::SetBoolean, fmi2Boolean, set_boolean);
 
 /// # Safety
 /// `c` as in [`with_instance`]; `vr` and `value` are NULL or point to `nvr` elements.
-pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+pub unsafe fn get_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
     const F: Func = Func::GetString;
     // SAFETY: see the function's contract.
     unsafe {
@@ -448,7 +456,12 @@ pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReferen
 
 /// # Safety
 /// `c` as in [`with_instance`]; `vr` and `value` are NULL or point to `nvr` elements.
-pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
     const F: Func = Func::SetString;
     // SAFETY: see the function's contract.
     unsafe {
@@ -490,7 +503,11 @@ pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, 
 
 /// # Safety
 /// `c` as in [`with_instance`]; `value` NULL or writable.
-pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     const F: Func = Func::GetBooleanStatus;
     // SAFETY: see the function's contract.
     unsafe {
@@ -534,7 +551,8 @@ pub unsafe fn model_exchange_only<M: Model>(c: fmi2Component, name: &str) -> fmi
     // SAFETY: see the function's contract.
     unsafe {
         with_instance::<M>(c, Func::DoStep, |inst| {
-            let why = format!("this is a Model Exchange function; {} supports Co-Simulation only", M::INFO.model_identifier);
+            let why =
+                format!("this is a Model Exchange function; {} supports Co-Simulation only", M::INFO.model_identifier);
             inst.fail_named(name, &why)
         })
     }
@@ -561,7 +579,12 @@ macro_rules! export_fmi2 {
                 get_version()
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                cats: *const fmi2String,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { set_debug_logging::<M>(c, on, n, cats) }
             }
@@ -616,42 +639,82 @@ macro_rules! export_fmi2 {
                 unsafe { simple::<M>(c, Func::Reset) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { get_real::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { get_integer::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { get_boolean::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { get_string::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Real,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { set_real::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Integer,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { set_integer::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Boolean,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { set_boolean::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2String,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { set_string::<M>(c, vr, n, v) }
             }
@@ -671,17 +734,31 @@ macro_rules! export_fmi2 {
                 unsafe { unsupported::<M>(c, Func::FreeFmuState, "canGetAndSetFMUstate is false") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, _s: fmi2FMUstate, _n: *mut usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                _s: fmi2FMUstate,
+                _n: *mut usize,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { unsupported::<M>(c, Func::SerializedFmuStateSize, "canSerializeFMUstate is false") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, _s: fmi2FMUstate, _b: *mut fmi2Byte, _n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                _s: fmi2FMUstate,
+                _b: *mut fmi2Byte,
+                _n: usize,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { unsupported::<M>(c, Func::SerializeFmuState, "canSerializeFMUstate is false") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, _b: *const fmi2Byte, _n: usize, _s: *mut fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                _b: *const fmi2Byte,
+                _n: usize,
+                _s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { unsupported::<M>(c, Func::DeSerializeFmuState, "canSerializeFMUstate is false") }
             }
@@ -707,7 +784,13 @@ macro_rules! export_fmi2 {
                 _v: *const fmi2Real,
             ) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
-                unsafe { unsupported::<M>(c, Func::SetRealInputDerivatives, "canInterpolateInputs is false: inputs are held over a step") }
+                unsafe {
+                    unsupported::<M>(
+                        c,
+                        Func::SetRealInputDerivatives,
+                        "canInterpolateInputs is false: inputs are held over a step",
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
@@ -721,7 +804,12 @@ macro_rules! export_fmi2 {
                 unsafe { unsupported::<M>(c, Func::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_set_prior: fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                t: fmi2Real,
+                h: fmi2Real,
+                no_set_prior: fmi2Boolean,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { do_step::<M>(c, t, h, no_set_prior) }
             }
@@ -731,27 +819,47 @@ macro_rules! export_fmi2 {
                 unsafe { simple::<M>(c, Func::CancelStep) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, k: fmi2StatusKind, _v: *mut fmi2Status) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                _v: *mut fmi2Status,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { get_other_status::<M>(c, Func::GetStatus, k) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { get_real_status::<M>(c, k, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, k: fmi2StatusKind, _v: *mut fmi2Integer) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                _v: *mut fmi2Integer,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { get_other_status::<M>(c, Func::GetIntegerStatus, k) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { get_boolean_status::<M>(c, k, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, k: fmi2StatusKind, _v: *mut fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                _v: *mut fmi2String,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { get_other_status::<M>(c, Func::GetStringStatus, k) }
             }
@@ -789,7 +897,11 @@ macro_rules! export_fmi2 {
                 unsafe { model_exchange_only::<M>(c, "fmi2SetTime") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, _x: *const fmi2Real, _n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                _x: *const fmi2Real,
+                _n: usize,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { model_exchange_only::<M>(c, "fmi2SetContinuousStates") }
             }
@@ -799,17 +911,29 @@ macro_rules! export_fmi2 {
                 unsafe { model_exchange_only::<M>(c, "fmi2GetDerivatives") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, _z: *mut fmi2Real, _n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                _z: *mut fmi2Real,
+                _n: usize,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { model_exchange_only::<M>(c, "fmi2GetEventIndicators") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                _x: *mut fmi2Real,
+                _n: usize,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { model_exchange_only::<M>(c, "fmi2GetContinuousStates") }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: fmi2Component,
+                _x: *mut fmi2Real,
+                _n: usize,
+            ) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { model_exchange_only::<M>(c, "fmi2GetNominalsOfContinuousStates") }
             }

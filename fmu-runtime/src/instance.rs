@@ -13,7 +13,7 @@ use std::path::PathBuf;
 
 use crate::Model;
 use crate::logging::{LogFilter, Logger, escape_percent};
-use crate::vars::{Causality, Category, VarType, Variability, Variable};
+use crate::vars::{Category, Causality, VarType, Variability, Variable};
 
 pub use crate::logging::Status;
 
@@ -47,14 +47,8 @@ impl Mode {
         }
     }
 
-    const ALL: [Mode; 6] = [
-        Mode::Instantiated,
-        Mode::InitializationMode,
-        Mode::StepComplete,
-        Mode::Terminated,
-        Mode::Error,
-        Mode::Fatal,
-    ];
+    const ALL: [Mode; 6] =
+        [Mode::Instantiated, Mode::InitializationMode, Mode::StepComplete, Mode::Terminated, Mode::Error, Mode::Fatal];
 }
 
 const INST: u8 = Mode::Instantiated.bit();
@@ -154,15 +148,9 @@ impl Func {
             Func::ExitInitializationMode => INIT,
             Func::Terminate => INST | INIT | STEP | TERM,
             Func::Reset => ANY_BUT_FATAL,
-            Func::GetReal | Func::GetInteger | Func::GetBoolean | Func::GetString => {
-                INIT | STEP | TERM | ERR
-            }
-            Func::SetReal | Func::SetInteger | Func::SetBoolean | Func::SetString => {
-                INST | INIT | STEP
-            }
-            Func::GetFmuState | Func::SerializedFmuStateSize | Func::SerializeFmuState => {
-                INIT | STEP | TERM | ERR
-            }
+            Func::GetReal | Func::GetInteger | Func::GetBoolean | Func::GetString => INIT | STEP | TERM | ERR,
+            Func::SetReal | Func::SetInteger | Func::SetBoolean | Func::SetString => INST | INIT | STEP,
+            Func::GetFmuState | Func::SerializedFmuStateSize | Func::SerializeFmuState => INIT | STEP | TERM | ERR,
             Func::SetFmuState | Func::DeSerializeFmuState => ANY_BUT_FATAL,
             Func::FreeFmuState => ANY_BUT_FATAL,
             Func::GetDirectionalDerivative => INIT | STEP | TERM | ERR,
@@ -179,11 +167,7 @@ impl Func {
     }
 
     fn allowed_names(self) -> String {
-        let names: Vec<&str> = Mode::ALL
-            .iter()
-            .filter(|m| self.allowed() & m.bit() != 0)
-            .map(|m| m.name())
-            .collect();
+        let names: Vec<&str> = Mode::ALL.iter().filter(|m| self.allowed() & m.bit() != 0).map(|m| m.name()).collect();
         if names.is_empty() { "no state".to_string() } else { names.join(", ") }
     }
 }
@@ -349,11 +333,7 @@ impl<M: Model> Instance<M> {
         if f.allowed() & self.mode.bit() != 0 {
             return Ok(());
         }
-        let msg = format!(
-            "not allowed in state {} (allowed in: {})",
-            self.mode.name(),
-            f.allowed_names()
-        );
+        let msg = format!("not allowed in state {} (allowed in: {})", self.mode.name(), f.allowed_names());
         if self.mode == Mode::Fatal {
             self.log_error(&format!("{}: {msg}; the instance can only be freed", f.name()));
             return Err(Status::Error);
@@ -402,12 +382,7 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    pub fn setup_experiment(
-        &mut self,
-        tolerance: Option<f64>,
-        start_time: f64,
-        stop_time: Option<f64>,
-    ) -> Status {
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>) -> Status {
         const F: Func = Func::SetupExperiment;
         if let Err(s) = self.guard(F) {
             return s;
@@ -418,10 +393,7 @@ impl<M: Model> Instance<M> {
         if let Some(stop) = stop_time
             && !(stop.is_finite() && stop >= start_time)
         {
-            return self.fail(
-                F,
-                &format!("stopTime = {stop} must be finite and >= startTime = {start_time}"),
-            );
+            return self.fail(F, &format!("stopTime = {stop} must be finite and >= startTime = {start_time}"));
         }
         if let Some(tol) = tolerance
             && !(tol.is_finite() && tol > 0.0)
@@ -534,10 +506,7 @@ impl<M: Model> Instance<M> {
             self.outputs_stale = false;
             if let Some(bad) = self.first_non_finite_output() {
                 let (name, value) = (bad.name, self.values[bad.vr as usize]);
-                return Err(self.fail(
-                    f,
-                    &format!("output {name} = {value} is not finite at t = {}", self.time),
-                ));
+                return Err(self.fail(f, &format!("output {name} = {value} is not finite at t = {}", self.time)));
             }
         }
         Ok(())
@@ -545,8 +514,7 @@ impl<M: Model> Instance<M> {
 
     fn first_non_finite_output(&self) -> Option<&'static Variable> {
         M::variables().iter().find(|v| {
-            matches!(v.causality, Causality::Output | Causality::Local)
-                && !self.values[v.vr as usize].is_finite()
+            matches!(v.causality, Causality::Output | Causality::Local) && !self.values[v.vr as usize].is_finite()
         })
     }
 
@@ -579,12 +547,9 @@ impl<M: Model> Instance<M> {
                 "unknown value reference (this FMU has value references 0..{})",
                 M::variables().len().saturating_sub(1)
             )),
-            Some(v) if v.ty != ty => Err(format!(
-                "is the {} variable {}, not a {}",
-                v.ty.element(),
-                v.name,
-                ty.element()
-            )),
+            Some(v) if v.ty != ty => {
+                Err(format!("is the {} variable {}, not a {}", v.ty.element(), v.name, ty.element()))
+            }
             Some(v) => Ok(v),
         }
     }
@@ -682,8 +647,11 @@ impl<M: Model> Instance<M> {
             self.outputs_stale = true;
         }
         if self.logs_calls() {
-            let list: Vec<String> =
-                vrs.iter().enumerate().map(|(i, &vr)| format!("{} = {}", M::variables()[vr as usize].name, get(i))).collect();
+            let list: Vec<String> = vrs
+                .iter()
+                .enumerate()
+                .map(|(i, &vr)| format!("{} = {}", M::variables()[vr as usize].name, get(i)))
+                .collect();
             self.log(Status::Ok, Category::Calls, &format!("{}: {}", f.name(), list.join(", ")));
         }
         Status::Ok
@@ -758,7 +726,8 @@ impl<M: Model> Instance<M> {
             (Ok(()), None) => {}
             (Err(e), _) => {
                 *model = backup;
-                return self.fail(F, &format!("step from t = {t} with h = {h} failed: {e}; the state at t = {t} is kept"));
+                return self
+                    .fail(F, &format!("step from t = {t} with h = {h} failed: {e}; the state at t = {t} is kept"));
             }
             (Ok(()), Some(i)) => {
                 let value = model.states()[i];

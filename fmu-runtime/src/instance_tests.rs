@@ -162,7 +162,9 @@ fn fatal_only_frees() {
     let (mut i, log) = in_mode(Mode::Fatal);
     assert_eq!(i.reset(), Status::Error);
     assert_eq!(i.mode(), Mode::Fatal);
-    assert!(log.lock().unwrap().iter().any(|e| e.0 == Status::Fatal && e.2.contains("fmi2DoStep: internal error (test)")));
+    assert!(
+        log.lock().unwrap().iter().any(|e| e.0 == Status::Fatal && e.2.contains("fmi2DoStep: internal error (test)"))
+    );
 }
 
 #[test]
@@ -218,7 +220,11 @@ fn fixed_parameters_are_refused_after_initialization_tunable_ones_take_effect() 
     i.get_real(&[X], &mut x);
     assert_eq!(x[0], 2.5, "k = 0 took effect at the next step: x = x0 + u h");
     assert_eq!(i.set_real(&[X0], &[1.0]), Status::Error);
-    assert!(last_error(&log).contains("x0 (fixed parameter) cannot be set in state StepComplete"), "{}", last_error(&log));
+    assert!(
+        last_error(&log).contains("x0 (fixed parameter) cannot be set in state StepComplete"),
+        "{}",
+        last_error(&log)
+    );
 }
 
 #[test]
@@ -332,6 +338,8 @@ fn debug_logging_filters_by_category_and_quiet_by_default() {
     assert_eq!((last.0, last.1), (Status::Ok, Category::Calls));
     assert!(last.2.contains("u = 2"), "{}", last.2);
     i.terminate();
-    assert!(log.lock().unwrap().iter().all(|e| e.1 != Category::Events || e.0 != Status::Ok || !e.2.contains("terminated")));
+    assert!(
+        log.lock().unwrap().iter().all(|e| e.1 != Category::Events || e.0 != Status::Ok || !e.2.contains("terminated"))
+    );
     assert_eq!(i.set_debug_logging(true, &["bogus"]), Status::Error);
 }

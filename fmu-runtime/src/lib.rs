@@ -66,8 +66,5 @@ pub trait Model: Sized + Send + Clone + 'static {
 /// The default start values of a model (the `start` of every variable with one, 0
 /// otherwise), indexed by value reference.
 pub fn start_values<M: Model>() -> Vec<f64> {
-    M::variables()
-        .iter()
-        .map(|v| if v.has_start() { v.start } else { 0.0 })
-        .collect()
+    M::variables().iter().map(|v| if v.has_start() { v.start } else { 0.0 }).collect()
 }

@@ -64,10 +64,7 @@ impl LogFilter {
                 Some(i) => enabled[i] = true,
                 None => {
                     let known: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.name).collect();
-                    return Err(format!(
-                        "unknown log category \"{name}\" (declared: {})",
-                        known.join(", ")
-                    ));
+                    return Err(format!("unknown log category \"{name}\" (declared: {})", known.join(", ")));
                 }
             }
         }

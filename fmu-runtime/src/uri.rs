@@ -8,8 +8,8 @@ use std::path::PathBuf;
 
 /// Parses a resource location into a local directory path.
 pub fn resource_path(location: &str) -> Result<PathBuf, String> {
-    let parsed = url::Url::parse(location)
-        .map_err(|e| format!("fmuResourceLocation \"{location}\" is not a URI: {e}"))?;
+    let parsed =
+        url::Url::parse(location).map_err(|e| format!("fmuResourceLocation \"{location}\" is not a URI: {e}"))?;
     if parsed.scheme() != "file" {
         return Err(format!(
             "fmuResourceLocation \"{location}\" has scheme \"{}\", expected \"file\"",

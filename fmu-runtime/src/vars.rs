@@ -149,12 +149,7 @@ pub const UNITS: &[UnitDef] = &[
     UnitDef { name: "N.m", base: [1, 2, -2, 0, 0, 0, 0, 0], factor: 1.0, display: &[] },
     UnitDef { name: "N.m.s", base: [1, 2, -1, 0, 0, 0, 0, 0], factor: 1.0, display: &[] },
     UnitDef { name: "kg.m2", base: [1, 2, 0, 0, 0, 0, 0, 0], factor: 1.0, display: &[] },
-    UnitDef {
-        name: "rad",
-        base: [0, 0, 0, 0, 0, 0, 0, 1],
-        factor: 1.0,
-        display: &[("deg", 57.295_779_513_082_32)],
-    },
+    UnitDef { name: "rad", base: [0, 0, 0, 0, 0, 0, 0, 1], factor: 1.0, display: &[("deg", 57.295_779_513_082_32)] },
     UnitDef {
         name: "rad/s",
         base: [0, 0, -1, 0, 0, 0, 0, 1],
@@ -185,9 +180,15 @@ pub struct LogCategory {
 
 /// The log categories of every FMU of this project (index = [`Category`] discriminant).
 pub const LOG_CATEGORIES: &[LogCategory] = &[
-    LogCategory { name: "logStatusError", description: "Errors: calls that return fmi2Error or fmi2Fatal, with the reason" },
+    LogCategory {
+        name: "logStatusError",
+        description: "Errors: calls that return fmi2Error or fmi2Fatal, with the reason",
+    },
     LogCategory { name: "logStatusWarning", description: "Warnings: calls that return fmi2Warning, with the reason" },
-    LogCategory { name: "logEvents", description: "Life-cycle events: instantiation, initialization, reset, termination, state save/restore" },
+    LogCategory {
+        name: "logEvents",
+        description: "Life-cycle events: instantiation, initialization, reset, termination, state save/restore",
+    },
     LogCategory { name: "logCalls", description: "Every FMI function call with its arguments (verbose)" },
 ];
 
@@ -376,7 +377,12 @@ impl Variable {
     }
 
     /// A Boolean parameter (initial = exact).
-    pub const fn bool_parameter(name: &'static str, variability: Variability, start: bool, description: &'static str) -> Self {
+    pub const fn bool_parameter(
+        name: &'static str,
+        variability: Variability,
+        start: bool,
+        description: &'static str,
+    ) -> Self {
         let mut v = Self::new(name, VarType::Boolean, Causality::Parameter, variability, description);
         v.start = if start { 1.0 } else { 0.0 };
         v

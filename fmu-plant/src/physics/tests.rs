@@ -1,0 +1,643 @@
+//! Tests of the plant physics, each against an invariant or an independent computation.
+//! Every tolerance is justified where it is used; the measured values quoted in the
+//! comments are from `cargo test -p fmu-plant --release` on x86_64 (libm makes them
+//! platform-independent up to the order of floating-point reductions, which is fixed here).
+
+use super::*;
+
+/// Deterministic SplitMix64 generator (no `rand` dependency), uniform in `[lo, hi)`.
+struct Rng(u64);
+
+impl Rng {
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        lo + (hi - lo) * ((z >> 11) as f64 / (1u64 << 53) as f64)
+    }
+}
+
+fn norm3(a: &[f64; 3]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+fn sub3(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+/// A state with zero position; the quaternion is normalised.
+fn state(q: [f64; 4], nu1: [f64; 3], nu2: [f64; 3], delta: [f64; 4]) -> [f64; NX] {
+    let mut x = [0.0; NX];
+    x[I_QUAT..I_QUAT + 4].copy_from_slice(&q);
+    x[I_NU1..I_NU1 + 3].copy_from_slice(&nu1);
+    x[I_NU2..I_NU2 + 3].copy_from_slice(&nu2);
+    x[I_DELTA..I_DELTA + 4].copy_from_slice(&delta);
+    normalise_quaternion(&mut x);
+    x
+}
+
+fn quat(x: &[f64; NX]) -> [f64; 4] {
+    [x[I_QUAT], x[I_QUAT + 1], x[I_QUAT + 2], x[I_QUAT + 3]]
+}
+
+fn qnorm(x: &[f64; NX]) -> f64 {
+    x[I_QUAT..I_QUAT + 4].iter().map(|v| v * v).sum::<f64>().sqrt()
+}
+
+/// Max-norm of the difference, NaN-propagating (`f64::max` would silently drop a NaN).
+fn max_abs_diff(a: &[f64; NX], b: &[f64; NX]) -> f64 {
+    let mut m = 0.0_f64;
+    for (x, y) in a.iter().zip(b) {
+        let d = (x - y).abs();
+        if d.is_nan() {
+            return f64::NAN;
+        }
+        m = m.max(d);
+    }
+    m
+}
+
+/// Inputs with only the gimbal-rate command set.
+fn gimbal_inputs(cmd: [f64; 4]) -> Inputs {
+    Inputs { delta_dot_cmd: cmd, ..Inputs::default() }
+}
+
+// ---------------------------------------------------------------------------------------
+// 1. Quaternion norm
+// ---------------------------------------------------------------------------------------
+
+/// Over 10 s of vigorous manoeuvring (Case 2 parameters, commands partly beyond the rate
+/// limit so the clamp is exercised) the re-normalised quaternion stays unit to ~1e-15.
+///
+/// Tolerance: after `q / |q|` the computed norm differs from 1 by a few rounding errors
+/// (each of the 4 divisions, squares and the sum and sqrt contributes <= 1/2 ulp of a
+/// number <= 1, 1 ulp = 2.2e-16), so 1e-15 (~4.5 ulp) is the right scale. Measured max:
+/// 2.2e-16 (1 ulp). Without re-normalisation the drift would grow with the RK4 error.
+#[test]
+fn quaternion_norm_preserved() {
+    let p = Params::preset_a().case2();
+    let mut x = state([0.3, 0.2, 0.5, -0.7874], [0.5, 0.0, 0.0], [0.1, -0.2, 0.05], [0.0; 4]);
+    let big_h = 0.01;
+    let mut worst = 0.0_f64;
+    let mut max_rate = 0.0_f64;
+    for k in 0..1000 {
+        let t = k as f64 * big_h;
+        let cmd =
+            [2.5 * libm::sin(0.9 * t), -0.4 * libm::cos(0.3 * t), 0.6 * libm::sin(2.1 * t), -3.0 * libm::cos(0.05 * t)];
+        let u = Inputs { delta_dot_cmd: cmd, tau_u: 2.0, d_ext: [0.0; 3] };
+        advance(&p, t, &mut x, &u, big_h, 1e-3);
+        let dev = (qnorm(&x) - 1.0).abs();
+        assert!(dev.is_finite(), "state blew up at t = {t}");
+        worst = worst.max(dev);
+        let applied = outputs(&p, t, &x, &u).delta_dot;
+        for r in applied {
+            max_rate = max_rate.max(r.abs());
+        }
+    }
+    assert!(worst <= 1e-15, "quaternion norm deviation {worst:e}");
+    // The clamp was active: |cmd| reached 3 > rate_max = 2, but no applied rate exceeds 2.
+    assert_eq!(max_rate, p.rate_max);
+}
+
+// ---------------------------------------------------------------------------------------
+// 2. Conservation of angular (and linear) momentum in vacuum
+// ---------------------------------------------------------------------------------------
+
+/// Without environment (no hydrodynamics, no added mass, no restoring moment, no
+/// disturbance), no thrust and no external torque, the model reduces to
+/// `d/dt (I nu2 + H) + nu2 x (I nu2 + H) = 0`, i.e. `d/dt [E(q)(I(t) nu2 + H)] = 0`, for
+/// ANY gimbal motion and ANY inertia law (the `-I' nu2` term of f2 exactly cancels the
+/// `I' nu2` part of `d/dt (I nu2)`). Likewise `m nu1' = -m nu2 x nu1` conserves the
+/// earth-frame linear momentum `m E(q) nu1`. This checks the signs and the frames of the
+/// gyroscopic, CMG-reaction and `I'` terms, the quaternion kinematics and E(q) together.
+///
+/// The gimbals are driven hard (|H| changes by order J0 = 100 N m s), which spins the
+/// vehicle at up to 48 rad/s; time-varying inertia (Case 2's a_i) is on.
+///
+/// Measured (max over 10 s of |L(t) - L(0)| / |L(0)|, |L(0)| = 61.7 N m s):
+/// h = 4e-4: 3.2e-11, 2e-4: 2.4e-12, 1e-4: 1.6e-12 (round-off floor), 5e-5: 4.1e-12.
+/// Linear momentum (relative): 4e-4: 1.8e-7, 2e-4: 1.1e-8, 1e-4: 7.1e-10, 5e-5: 4.5e-11
+/// (clean 4th order: the body-frame nu1 is rotated at up to 48 rad/s, so RK4's phase
+/// error is larger there than on L, which stays almost aligned with the spin axis).
+/// With h = 1e-4 the angular drift is ~600x below the required 1e-9; the linear one is
+/// checked against 1e-8 (14x margin over the measured 7.1e-10, which is RK4 truncation).
+/// Mutation check done while writing this test: flipping the sign of the `I' nu2`, the
+/// gyroscopic, or the `J0 C delta'` term of f2 gives angular drifts of 0.12, 0.38 and
+/// 5.6, flipping `xi^x` in (4) gives 1.7.
+#[test]
+fn momentum_conserved_without_environment() {
+    let mut p = Params::preset_a().without_environment();
+    p.a_i = [0.1, 0.2, 0.3];
+    let mut x = state([0.1, -0.2, 0.3, 0.9], [0.5, 0.1, -0.2], [0.1, -0.2, 0.3], [0.1, -0.2, 0.3, 0.4]);
+    let big_h = 0.01;
+    let h_max = 1e-4;
+    let l0 = outputs(&p, 0.0, &x, &Inputs::default()).l_earth;
+    let lin = |x: &[f64; NX]| mat3_vec(&rotation(&quat(x)), &[x[I_NU1], x[I_NU1 + 1], x[I_NU1 + 2]]);
+    let pl0 = lin(&x);
+    let mut drift = 0.0_f64;
+    let mut drift_lin = 0.0_f64;
+    let mut max_rate = 0.0_f64;
+    for k in 0..1000 {
+        let t = k as f64 * big_h;
+        let u = gimbal_inputs([0.3 * libm::sin(t), -0.2 * libm::cos(0.7 * t), 0.25, -0.1 * libm::sin(1.3 * t)]);
+        advance(&p, t, &mut x, &u, big_h, h_max);
+        let l = outputs(&p, t + big_h, &x, &u).l_earth;
+        let d = norm3(&sub3(&l, &l0)) / norm3(&l0);
+        let dl = norm3(&sub3(&lin(&x), &pl0)) / norm3(&pl0);
+        assert!(d.is_finite() && dl.is_finite(), "blew up at t = {t}");
+        drift = drift.max(d);
+        drift_lin = drift_lin.max(dl);
+        max_rate = max_rate.max(norm3(&[x[I_NU2], x[I_NU2 + 1], x[I_NU2 + 2]]));
+    }
+    assert!(drift < 1e-9, "angular momentum drift {drift:e}");
+    assert!(drift_lin < 1e-8, "linear momentum drift {drift_lin:e}");
+    // The test is not trivial: the vehicle really was spun up by the cluster.
+    assert!(max_rate > 10.0, "max |nu2| = {max_rate}");
+}
+
+// ---------------------------------------------------------------------------------------
+// 3. CMG Jacobian against finite differences
+// ---------------------------------------------------------------------------------------
+
+/// `cmg_jacobian` equals the central-difference Jacobian of `cmg_momentum / J0`.
+///
+/// Tolerance: the central difference with step h has truncation error h^2/6 |H'''|/J0 and
+/// round-off ~ eps |H|/J0 / h. Each entry of H/J0 is a sum of at most 4 sines/cosines
+/// with coefficients <= 1, so |H'''|/J0 <= 1 per column entry and |H|/J0 <= 4: with
+/// h = 1e-5 that is <= 1.7e-11 + 2.2e-16 * 4 / 1e-5 = 1.0e-10. 1e-9 leaves a 10x margin
+/// and is still 8 orders of magnitude below the entries (order 1), so any wrong entry or
+/// sign fails. Measured max error over 200 random (beta, delta): 4.1e-11.
+#[test]
+fn cmg_jacobian_matches_finite_differences() {
+    let mut rng = Rng(0x5eed_cafe);
+    let j0 = 73.0; // any J0: C must not depend on it
+    let hstep = 1e-5;
+    let mut worst = 0.0_f64;
+    for trial in 0..200 {
+        let beta = if trial % 2 == 0 { default_beta() } else { rng.uniform(0.1, 1.5) };
+        let delta: [f64; 4] = core::array::from_fn(|_| rng.uniform(-4.0, 4.0));
+        let c = cmg_jacobian(beta, &delta);
+        for j in 0..4 {
+            let mut dp = delta;
+            let mut dm = delta;
+            dp[j] += hstep;
+            dm[j] -= hstep;
+            let hp = cmg_momentum(beta, j0, &dp);
+            let hm = cmg_momentum(beta, j0, &dm);
+            for i in 0..3 {
+                let fd = (hp[i] - hm[i]) / (2.0 * hstep) / j0;
+                worst = worst.max((fd - c[i][j]).abs());
+            }
+        }
+    }
+    assert!(worst < 1e-9, "max |C - C_fd| = {worst:e}");
+}
+
+// ---------------------------------------------------------------------------------------
+// 4. Steady surge speed
+// ---------------------------------------------------------------------------------------
+
+/// Under thrust alone (gimbals still at 0, no disturbance, level attitude) the model is
+/// the 1-DOF ODE `(m - X_ud) u' = X_uu u|u| + tau_u` with `u(0) = 0`, whose exact
+/// solution is `u(t) = U tanh(k U t)`, `x(t) = ln(cosh(k U t)) / k`,
+/// `U = sqrt(tau_u / -X_uu)`, `k = -X_uu / (m - X_ud)`. Checked along the whole run and,
+/// at t = 300 s (k U t = 17.2, so `U - u < 2 U e^{-34} ~ 4e-15`), u equals the steady speed.
+///
+/// Tolerances: RK4 with h = 0.05 on a time scale 1/(2kU) = 8.7 s has a global relative
+/// error of order (h/8.7)^4 ~ 1e-9 at worst, so 1e-9 m/s bounds |u - u_exact| (measured
+/// max 1.1e-12 m/s) and 1e-8 m bounds |x - x_exact| on x up to 320 m (measured 2.2e-11 m).
+/// The final value is checked to 1e-12 relative (measured 1.7e-14): the exact solution
+/// is within 2 e^{-34} ~ 2e-15 of U at 300 s, and an RK4 fixed point is an exact root of
+/// X_uu u^2 + tau_u = 0 up to round-off. All other states must stay exactly at rest
+/// (bitwise zero / identity quaternion).
+#[test]
+fn steady_surge_speed() {
+    let p = Params { a_d: [0.0; 3], ..Params::preset_a() };
+    let tau_u = 2.0;
+    let u_ss = libm::sqrt(tau_u / -p.x_uu);
+    let k = -p.x_uu / (p.m - p.x_ud);
+    let inp = Inputs { tau_u, ..Inputs::default() };
+    let mut x = state([0.0, 0.0, 0.0, 1.0], [0.0; 3], [0.0; 3], [0.0; 4]);
+    let big_h = 0.1;
+    let mut worst_u = 0.0_f64;
+    let mut worst_x = 0.0_f64;
+    for n in 0..3000 {
+        let t = n as f64 * big_h;
+        advance(&p, t, &mut x, &inp, big_h, 0.05);
+        let te = t + big_h;
+        let a = k * u_ss * te;
+        let u_exact = u_ss * libm::tanh(a);
+        // ln cosh a = a + ln((1 + e^{-2a}) / 2), overflow-free.
+        let x_exact = (a + libm::log(0.5 * (1.0 + libm::exp(-2.0 * a)))) / k;
+        worst_u = worst_u.max((x[I_NU1] - u_exact).abs());
+        worst_x = worst_x.max((x[I_POS] - x_exact).abs());
+    }
+    assert!(worst_u < 1e-9, "max |u - u_exact| = {worst_u:e}");
+    assert!(worst_x < 1e-8, "max |x - x_exact| = {worst_x:e}");
+    let rel = (x[I_NU1] - u_ss).abs() / u_ss;
+    assert!(rel < 1e-12, "u(300) = {}, U = {u_ss}, rel {rel:e}", x[I_NU1]);
+    for (i, &v) in x.iter().enumerate() {
+        if i != I_POS && i != I_NU1 && i != I_QUAT + 3 {
+            assert_eq!(v, 0.0, "state {i} left rest");
+        }
+    }
+    assert_eq!(x[I_QUAT + 3], 1.0);
+}
+
+// ---------------------------------------------------------------------------------------
+// 5. Righting moment
+// ---------------------------------------------------------------------------------------
+
+/// Environment without disturbance; no inputs.
+fn calm() -> Params {
+    Params { a_d: [0.0; 3], ..Params::preset_a() }
+}
+
+/// Run `t_end` seconds at H = 0.01 (h_max = 0.01) from `x`, returning the extrema of the
+/// Euler angle `axis` (values at the communication points where the corresponding rate
+/// changes sign) and the final state.
+fn extrema(p: &Params, x: &mut [f64; NX], axis: usize, t_end: f64) -> Vec<f64> {
+    let big_h = 0.01;
+    let inp = Inputs::default();
+    let mut out = Vec::new();
+    let mut prev_rate = x[I_NU2 + axis];
+    let mut prev_angle = outputs(p, 0.0, x, &inp).euler[axis];
+    let n = (t_end / big_h).round() as usize;
+    for k in 0..n {
+        let t = k as f64 * big_h;
+        advance(p, t, x, &inp, big_h, 0.01);
+        let rate = x[I_NU2 + axis];
+        let angle = outputs(p, t + big_h, x, &inp).euler[axis];
+        if prev_rate != 0.0 && rate != 0.0 && (rate > 0.0) != (prev_rate > 0.0) {
+            // the extremum lies in this step: take the larger-magnitude sample
+            out.push(if angle.abs() > prev_angle.abs() { angle } else { prev_angle });
+        }
+        prev_rate = rate;
+        prev_angle = angle;
+    }
+    out
+}
+
+/// Check the extremum sequence of a damped oscillation about zero: it starts on the side
+/// of the initial tilt `a0` with smaller magnitude, then alternates in sign with strictly
+/// decreasing magnitude.
+fn assert_damped_oscillation(a0: f64, ext: &[f64], min_count: usize, what: &str) {
+    assert!(ext.len() >= min_count, "{what}: only {} extrema: {ext:?}", ext.len());
+    let mut prev = a0;
+    for &e in ext {
+        assert!(e * prev < 0.0, "{what}: no sign change {prev} -> {e} in {ext:?}");
+        assert!(e.abs() < prev.abs(), "{what}: amplitude grew {prev} -> {e}");
+        prev = e;
+    }
+}
+
+/// A vehicle rolled by phi0 (and nothing else) feels K = -m g h sin(phi0): the initial roll
+/// acceleration is exactly `-m g h sin(phi0) / (Ix - K_pd)` (roll has no added-mass
+/// coupling), opposite to the tilt; it then oscillates about zero with decaying amplitude
+/// (K_pp damping). Tolerance on the initial acceleration: 1e-12 relative, a few ulp of
+/// the ~10 floating-point operations on each side (both sides evaluate the same formula
+/// differently: via E32 and via the 6x6 LU). Period ~1.3 s, so 20 s show 31 extrema;
+/// measured: from 0.3 rad the extrema are -0.247, 0.211, -0.184, ... decaying to ~0.055
+/// rad at 20 s (quadratic damping: slow decay at small amplitude).
+#[test]
+fn roll_restoring_moment() {
+    let p = calm();
+    for phi0 in [0.3_f64, -0.2] {
+        let mut x = state([libm::sin(phi0 / 2.0), 0.0, 0.0, libm::cos(phi0 / 2.0)], [0.0; 3], [0.0; 3], [0.0; 4]);
+        let inp = Inputs::default();
+        assert!((outputs(&p, 0.0, &x, &inp).euler[0] - phi0).abs() < 1e-15);
+        let dx = derivatives(&p, 0.0, &x, &inp);
+        let expected = -p.m * p.g * p.h_meta * libm::sin(phi0) / (p.ix - p.k_pd);
+        assert!(dx[I_NU2] * phi0 < 0.0, "roll acceleration does not oppose the tilt");
+        assert!(((dx[I_NU2] - expected) / expected).abs() < 1e-12);
+        for i in [I_NU1, I_NU1 + 1, I_NU1 + 2, I_NU2 + 1, I_NU2 + 2] {
+            assert_eq!(dx[i], 0.0, "pure roll must not excite state {i}");
+        }
+        let ext = extrema(&p, &mut x, 0, 20.0);
+        assert_damped_oscillation(phi0, &ext, 20, "roll");
+        assert!(ext.last().unwrap().abs() < 0.6 * phi0.abs());
+    }
+}
+
+/// A vehicle pitched by theta0 feels M = -m g h sin(theta0). Pitch is coupled to heave by
+/// the added-mass entries Z_qd, M_wd, so the expected initial accelerations come from the
+/// 2x2 block [[m - Z_wd, -Z_qd], [-M_wd, Iy - M_qd]] [w', q'] = [0, -m g h sin theta0],
+/// solved here by Cramer's rule (independent of the LU). Tolerance 1e-12 relative as for
+/// roll. The pitch rate must oppose the tilt, and the pitch angle oscillates about zero
+/// with decaying amplitude (strong M_qq = -188 damping, period ~8 s; run 80 s). Measured:
+/// from 0.3 rad the extrema are -0.0220, 0.0131, -0.0093, ... (20 in 80 s, down to
+/// 0.0016 rad): the heavy quadratic damping kills most of the tilt in the first swing.
+#[test]
+fn pitch_restoring_moment() {
+    let p = calm();
+    for th0 in [0.3_f64, -0.25] {
+        let mut x = state([0.0, libm::sin(th0 / 2.0), 0.0, libm::cos(th0 / 2.0)], [0.0; 3], [0.0; 3], [0.0; 4]);
+        let inp = Inputs::default();
+        assert!((outputs(&p, 0.0, &x, &inp).euler[1] - th0).abs() < 1e-15);
+        let dx = derivatives(&p, 0.0, &x, &inp);
+        let (a, b, c, d) = (p.m - p.z_wd, -p.z_qd, -p.m_wd, p.iy - p.m_qd);
+        let rhs = -p.m * p.g * p.h_meta * libm::sin(th0);
+        let det = a * d - b * c;
+        let q_dot = a * rhs / det;
+        let w_dot = -b * rhs / det;
+        assert!(dx[I_NU2 + 1] * th0 < 0.0, "pitch acceleration does not oppose the tilt");
+        assert!(((dx[I_NU2 + 1] - q_dot) / q_dot).abs() < 1e-12);
+        assert!(((dx[I_NU1 + 2] - w_dot) / w_dot).abs() < 1e-12);
+        for i in [I_NU1, I_NU1 + 1, I_NU2, I_NU2 + 2] {
+            assert_eq!(dx[i], 0.0, "pure pitch must not excite state {i}");
+        }
+        let ext = extrema(&p, &mut x, 1, 80.0);
+        assert_damped_oscillation(th0, &ext, 4, "pitch");
+        assert!(ext.last().unwrap().abs() < 0.5 * th0.abs());
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// 6. Convergence order
+// ---------------------------------------------------------------------------------------
+
+fn run_convergence(p: &Params, h_max: f64, t_end: f64) -> [f64; NX] {
+    let mut x = state([0.05, -0.1, 0.2, 0.97], [1.0, 0.1, -0.05], [0.2, -0.1, 0.15], [0.2, -0.3, 0.1, 0.4]);
+    let big_h = 0.1;
+    let n = (t_end / big_h).round() as usize;
+    for k in 0..n {
+        let t = k as f64 * big_h;
+        // held per communication step, so every run sees the same piecewise-constant input
+        let u = Inputs {
+            delta_dot_cmd: [
+                0.1 * libm::sin(2.0 * t),
+                -0.08 * libm::cos(1.5 * t),
+                0.05,
+                0.12 * libm::sin(3.0 * t + 0.4),
+            ],
+            tau_u: 2.0,
+            d_ext: [0.0; 3],
+        };
+        advance(p, t, &mut x, &u, big_h, h_max);
+    }
+    x
+}
+
+/// RK4 is 4th order: halving h divides the global error by ~16. Preset A hydrodynamics,
+/// Case 1 disturbance, time-varying inertia, gimbals moving, thrust on, 3 s. Error = max
+/// over the 17 states against a run at h = 0.1/1024 (whose own error is ~32^4 = 1e6 times
+/// smaller than the finest tested one, i.e. ~3e-13). Measured errors at h = 0.0125,
+/// 0.00625, 0.003125: 9.9e-5, 5.7e-6, 3.3e-7, ratios 17.4 and 17.0 (and 16.4 from 0.025;
+/// from 0.05 down it is pre-asymptotic, and h = 0.1 diverges). Accepted: 12..20.
+#[test]
+fn rk4_convergence_order() {
+    let mut p = Params::preset_a();
+    p.a_i = [0.1, 0.2, 0.3];
+    let t_end = 3.0;
+    let reference = run_convergence(&p, 0.1 / 1024.0, t_end);
+    let errs: Vec<f64> =
+        [0.0125, 0.00625, 0.003125].iter().map(|&h| max_abs_diff(&run_convergence(&p, h, t_end), &reference)).collect();
+    for w in errs.windows(2) {
+        let ratio = w[0] / w[1];
+        assert!((12.0..=20.0).contains(&ratio), "errors {errs:?}, ratio {ratio}");
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// 7. Cluster at delta = 0
+// ---------------------------------------------------------------------------------------
+
+/// At delta = 0, C = [[-cb, 0, cb, 0], [0, -cb, 0, cb], [sb, sb, sb, sb]], whose rows are
+/// mutually orthogonal, so C C^T = diag(2 cb^2, 2 cb^2, 4 sb^2) and
+/// det(C C^T) = 16 cos^4(beta) sin^2(beta); for beta = acos(1/sqrt 3) (cb^2 = 1/3,
+/// sb^2 = 2/3) that is 32/27. Tolerance 1e-14 absolute on values of order 1: the Gram
+/// determinant involves ~30 operations on entries <= 4, each within 1/2 ulp.
+/// H(0) = 0 exactly: the terms cancel pairwise (-c2 + c4 = 0, c1 - c3 = 0, sines are 0).
+#[test]
+fn cluster_at_zero_gimbal_angles() {
+    let beta = default_beta();
+    let c = cmg_jacobian(beta, &[0.0; 4]);
+    assert!((singular_measure(&c) - 32.0 / 27.0).abs() < 1e-14);
+    for beta in [0.3_f64, 0.7, 1.2, default_beta()] {
+        let (cb, sb) = (libm::cos(beta), libm::sin(beta));
+        let closed = 16.0 * (cb * cb) * (cb * cb) * (sb * sb);
+        let c = cmg_jacobian(beta, &[0.0; 4]);
+        assert!((singular_measure(&c) - closed).abs() < 1e-14, "beta {beta}");
+    }
+    assert_eq!(cmg_momentum(beta, DEFAULT_J0, &[0.0; 4]), [0.0; 3]);
+    let o = outputs(
+        &Params::preset_a(),
+        0.0,
+        &state([0.0, 0.0, 0.0, 1.0], [0.0; 3], [0.0; 3], [0.0; 4]),
+        &Inputs::default(),
+    );
+    assert_eq!(o.h_cmg, [0.0; 3]);
+    assert!((o.sing_measure - 32.0 / 27.0).abs() < 1e-14);
+}
+
+// ---------------------------------------------------------------------------------------
+// 8. substep_count
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn substep_count_edge_cases() {
+    // exact multiples, including ones where the floating-point quotient is off by an ulp
+    assert_eq!(substep_count(0.01, 0.001), 10);
+    assert_eq!(substep_count(0.1, 0.001), 100);
+    let third = 1.0 / 3.0;
+    assert_eq!(substep_count(third, third / 7.0), 7);
+    assert_eq!(substep_count(0.3, 0.1), 3); // 0.3 / 0.1 = 2.9999999999999996
+    assert_eq!(3.0 * 0.1 / 0.1, 3.0000000000000004); // a naive ceil would give 4
+    assert_eq!(substep_count(3.0 * 0.1, 0.1), 3);
+    assert_eq!(substep_count(12.0 * 0.1, 0.1), 12); // quotient 12.000000000000002
+    assert_eq!(substep_count(7.0 * 0.01, 0.01), 7);
+    assert_eq!(substep_count(1.0, 1.0), 1);
+    // H smaller than h_max: one step of H
+    assert_eq!(substep_count(0.001, 0.01), 1);
+    assert_eq!(substep_count(1e-9, 0.5), 1);
+    // slightly above a multiple (beyond the 1e-9 relative tolerance): ceil
+    assert_eq!(substep_count(0.01 + 1e-6, 0.001), 11);
+    assert_eq!(substep_count(1.0 + 1e-8, 0.1), 11);
+    assert_eq!(substep_count(0.0105, 0.001), 11);
+    // slightly below: ceil lands on the multiple
+    assert_eq!(substep_count(0.01 - 1e-6, 0.001), 10);
+    // degenerate input: never 0, never a panic
+    assert_eq!(substep_count(0.0, 0.001), 1);
+    assert_eq!(substep_count(-1.0, 0.001), 1);
+    assert_eq!(substep_count(0.01, 0.0), 1);
+    assert_eq!(substep_count(f64::NAN, 0.001), 1);
+    assert_eq!(substep_count(0.01, f64::INFINITY), 1);
+}
+
+/// `advance` takes n equal substeps starting at t + k H/n: it must be bitwise identical to
+/// calling `rk4_step` by hand that way (time-dependent parameters on, so the stage times
+/// matter).
+#[test]
+fn advance_matches_manual_substeps() {
+    let p = Params::preset_a().case2();
+    let x0 = state([0.1, 0.2, -0.1, 0.95], [1.0, 0.05, 0.0], [0.1, 0.0, -0.1], [0.1, 0.2, 0.3, 0.4]);
+    let u = gimbal_inputs([0.1, -0.2, 0.3, 5.0]);
+    let (t, big_h, h_max) = (12.3, 0.1, 0.03);
+    let mut xa = x0;
+    let n = advance(&p, t, &mut xa, &u, big_h, h_max);
+    assert_eq!(n, 4);
+    let mut xm = x0;
+    for k in 0..4 {
+        rk4_step(&p, t + k as f64 * (big_h / 4.0), &mut xm, &u, big_h / 4.0);
+    }
+    assert_eq!(xa, xm);
+    // the clamped rate is what the gimbal integrated: delta4 grew by exactly rate_max * H
+    assert!((xa[I_DELTA + 3] - (0.4 + p.rate_max * big_h)).abs() < 1e-15);
+}
+
+// ---------------------------------------------------------------------------------------
+// Further checks of the building blocks
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn sign0_and_clamp() {
+    assert_eq!(sign0(0.0), 0.0);
+    assert_eq!(sign0(-0.0), 0.0);
+    assert_eq!(sign0(1e-300), 1.0);
+    assert_eq!(sign0(-3.0), -1.0);
+    assert!(sign0(f64::NAN).is_nan());
+    assert_eq!(clamp_rates(2.0, &[3.0, -3.0, 1.5, -0.0]), [2.0, -2.0, 1.5, -0.0]);
+    assert_eq!(clamp_rates(-2.0, &[3.0, -3.0, 1.5, 0.0]), [2.0, -2.0, 1.5, 0.0]);
+    assert!(clamp_rates(f64::NAN, &[0.0; 4]).iter().all(|v| v.is_nan()));
+    assert!(clamp_rates(2.0, &[f64::NAN, 0.0, 0.0, 0.0])[0].is_nan());
+    // Case 2's sign disturbance is silent for a vehicle at rest
+    let p = Params::preset_a().case2();
+    assert_eq!(disturbance(&p, 0.0, &[0.0; 3]), [0.0; 3]);
+    assert_eq!(disturbance(&p, 0.0, &[1.0, -1.0, 0.0]), [0.1, -0.1, 0.0]);
+}
+
+/// E(q) is orthonormal with det +1, maps body x of a yaw-by-psi quaternion to
+/// (cos psi, sin psi, 0), and (11) recovers known Euler angles from the ZYX composition.
+/// Tolerance 1e-14: a handful of roundings on order-1 numbers.
+#[test]
+fn rotation_and_euler_angles() {
+    let mut rng = Rng(42);
+    for _ in 0..100 {
+        let (phi, th, psi) = (rng.uniform(-3.0, 3.0), rng.uniform(-1.5, 1.5), rng.uniform(-3.0, 3.0));
+        // q = q_z(psi) * q_y(theta) * q_x(phi) (Hamilton, scalar last)
+        let (cr, sr) = (libm::cos(phi / 2.0), libm::sin(phi / 2.0));
+        let (cp, sp) = (libm::cos(th / 2.0), libm::sin(th / 2.0));
+        let (cy, sy) = (libm::cos(psi / 2.0), libm::sin(psi / 2.0));
+        let q = [
+            sr * cp * cy - cr * sp * sy,
+            cr * sp * cy + sr * cp * sy,
+            cr * cp * sy - sr * sp * cy,
+            cr * cp * cy + sr * sp * sy,
+        ];
+        let e = rotation(&q);
+        for i in 0..3 {
+            for j in 0..3 {
+                let g: f64 = (0..3).map(|k| e[k][i] * e[k][j]).sum();
+                let want = if i == j { 1.0 } else { 0.0 };
+                assert!((g - want).abs() < 1e-14);
+            }
+        }
+        assert!((det3(&e) - 1.0).abs() < 1e-14);
+        let eul = euler_from_rotation(&e);
+        assert!((eul[0] - phi).abs() < 1e-12, "{eul:?} vs {phi} {th} {psi}");
+        assert!((eul[1] - th).abs() < 1e-12);
+        assert!((eul[2] - psi).abs() < 1e-12);
+    }
+    let psi = 0.7_f64;
+    let e = rotation(&[0.0, 0.0, libm::sin(psi / 2.0), libm::cos(psi / 2.0)]);
+    assert!((e[0][0] - libm::cos(psi)).abs() < 1e-15);
+    assert!((e[1][0] - libm::sin(psi)).abs() < 1e-15);
+}
+
+/// The quaternion kinematics (4) are q' = 1/2 q (x) [nu2; 0] (body rates): a constant body
+/// rate about z integrates to a yaw of r t.
+#[test]
+fn quaternion_kinematics_constant_rate() {
+    let p = Params::preset_a().without_environment();
+    let r = 0.4;
+    let mut x = state([0.0, 0.0, 0.0, 1.0], [0.0; 3], [0.0, 0.0, r], [0.0; 4]);
+    let dt = 0.01;
+    for k in 0..100 {
+        rk4_step(&p, k as f64 * dt, &mut x, &Inputs::default(), dt);
+    }
+    let eul = outputs(&p, 1.0, &x, &Inputs::default()).euler;
+    // RK4 on a pure rotation with omega h = 4e-3: global phase error of order
+    // (omega h)^4 omega t / 120 ~ 1e-12 (measured 5.3e-14, partly round-off); bound 1e-11.
+    assert!((eul[2] - r * 1.0).abs() < 1e-11, "{eul:?}");
+    assert!(eul[0].abs() < 1e-15 && eul[1].abs() < 1e-15);
+}
+
+/// Without the environment, gimbal torque on a vehicle at rest with a still cluster:
+/// tau_cmg = -J0 C delta' enters f2 with the documented sign (Newton's third law: the
+/// body accelerates against the rate of change of the cluster momentum).
+#[test]
+fn cmg_torque_sign() {
+    let p = Params::preset_a().without_environment();
+    let x = state([0.0, 0.0, 0.0, 1.0], [0.0; 3], [0.0; 3], [0.0; 4]);
+    let u = gimbal_inputs([0.0, 0.0, 0.0, 0.5]);
+    let dx = derivatives(&p, 0.0, &x, &u);
+    let o = outputs(&p, 0.0, &x, &u);
+    // gimbal 4 at delta = 0: dH/dt = J0 [0, cb, sb] 0.5
+    let (cb, sb) = (libm::cos(p.beta), libm::sin(p.beta));
+    let want = [0.0, -p.j0 * cb * 0.5, -p.j0 * sb * 0.5];
+    for k in 0..3 {
+        assert!((o.tau_cmg[k] - want[k]).abs() < 1e-12);
+        let i_k = [p.ix, p.iy, p.iz][k];
+        assert!((dx[I_NU2 + k] * i_k - want[k]).abs() < 1e-12);
+    }
+}
+
+/// Non-finite input never panics; it propagates as NaN. A singular mass matrix gives NaN
+/// accelerations.
+#[test]
+fn non_finite_input_does_not_panic() {
+    let p = Params::preset_a();
+    let mut x = state([0.0, 0.0, 0.0, 1.0], [1.0; 3], [0.1; 3], [0.0; 4]);
+    x[I_NU2] = f64::NAN;
+    let dx = derivatives(&p, 0.0, &x, &Inputs::default());
+    assert!(dx.iter().any(|v| v.is_nan()));
+    let mut y = x;
+    advance(&p, 0.0, &mut y, &Inputs::default(), 0.1, 0.01);
+    assert!(y.iter().any(|v| v.is_nan()));
+    let _ = outputs(&p, 0.0, &y, &Inputs::default());
+
+    let bad = Params { m: 0.0, x_ud: 0.0, ..Params::preset_a() };
+    let x = state([0.0, 0.0, 0.0, 1.0], [1.0; 3], [0.1; 3], [0.0; 4]);
+    let dx = derivatives(&bad, 0.0, &x, &Inputs::default());
+    assert!(dx[I_NU1].is_nan());
+
+    let inf_in = Inputs {
+        delta_dot_cmd: [f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 0.0],
+        tau_u: f64::INFINITY,
+        d_ext: [f64::NAN; 3],
+    };
+    let mut z = state([0.0, 0.0, 0.0, 1.0], [0.0; 3], [0.0; 3], [0.0; 4]);
+    let _ = derivatives(&p, f64::INFINITY, &z, &inf_in);
+    rk4_step(&p, f64::NAN, &mut z, &inf_in, f64::INFINITY);
+    let _ = outputs(&p, f64::NAN, &z, &inf_in);
+    let mut zero_q = [0.0; NX];
+    normalise_quaternion(&mut zero_q);
+    assert!(zero_q[I_QUAT].is_nan());
+}
+
+/// Preset B differs from A in exactly the five documented entries; Case 2 and
+/// without_environment change only what they say.
+#[test]
+fn presets() {
+    let a = Params::preset_a();
+    let b = Params::preset_b();
+    let back = Params { y_vv: a.y_vv, k_pd: a.k_pd, k_pp: a.k_pp, m_qq: a.m_qq, n_rr: a.n_rr, ..b };
+    assert_eq!(back, a);
+    assert_eq!((b.y_vv, b.k_pd, b.k_pp, b.m_qq, b.n_rr), (-131.0, -0.0141, -0.0013, -9.40, -9.40));
+    assert_eq!(a.j0, DEFAULT_J0);
+    assert_eq!(a.rate_max, DEFAULT_RATE_MAX);
+    assert!((libm::cos(a.beta) - 1.0 / libm::sqrt(3.0)).abs() < 1e-15);
+    let c2 = a.case2();
+    assert_eq!(c2.c_sig, [0.1; 3]);
+    assert_eq!(c2.a_d, [1.0, 2.0, 3.0]);
+    assert_eq!(c2.a_i, [0.1, 0.2, 0.3]);
+    assert_eq!(Params { c_sig: a.c_sig, a_d: a.a_d, a_i: a.a_i, ..c2 }, a);
+    let v = b.case2().without_environment();
+    assert_eq!(mass_matrix(&v, 0.0), Matrix6::from_diagonal(&Vector6::new(v.m, v.m, v.m, v.ix, v.iy, v.iz)));
+    let (f1, f2) = hydrodynamics(&v, &rotation(&[0.3, 0.1, 0.2, 0.9]), &[1.0, 2.0, 3.0], &[0.4, 0.5, 0.6], 0.0);
+    assert_eq!((f1, f2), ([0.0; 3], [0.0; 3]));
+    assert_eq!(disturbance(&v, 3.0, &[1.0; 3]), [0.0; 3]);
+    assert_eq!(v.a_i, [0.1, 0.2, 0.3]);
+}

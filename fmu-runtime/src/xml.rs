@@ -1,0 +1,829 @@
+//! The FMI 2.0 `modelDescription.xml` emitter and the GUID derived from it.
+//!
+//! Everything in the model description comes from the model's [`ModelInfo`] and its
+//! variable table ([`Variable`]); nothing is written by hand. The output is deterministic:
+//! the same table always gives the same bytes, so the checked-in copies under
+//! `modelDescription/` can be compared byte for byte, and the GUID (a hash of the
+//! description) changes exactly when the description changes.
+//!
+//! Rules applied (FMI 2.0.4, §2.2 and the `fmi2ModelDescription.xsd` annotations):
+//! - child elements in schema order: `CoSimulation`, `UnitDefinitions`, `LogCategories`,
+//!   `DefaultExperiment`, `ModelVariables`, `ModelStructure`;
+//! - `UnitDefinitions` declares exactly the units the variables use, with all their
+//!   display units (FMPy refuses undeclared units);
+//! - `start` is written unless the (effective) `initial` is `calculated`;
+//! - `ModelStructure/Outputs` lists every output in index order, with
+//!   `dependencies=""` for outputs that depend on no input and the sorted 1-based indices
+//!   of the inputs otherwise. At a communication point the Knowns of an output are the
+//!   inputs, the continuous states and the independent variable (XSD, `fmi2VariableDependency`);
+//!   a co-simulation FMU without `<Derivatives>` has no states to name, so only inputs
+//!   appear. `dependenciesKind` is written (all `dependent`) only when the list is not empty;
+//! - `ModelStructure/InitialUnknowns` lists the outputs whose `initial` is `approx` or
+//!   `calculated` (there are no calculated parameters and no exposed states), *without*
+//!   a `dependencies` attribute, which the standard defines as "depends on all Knowns".
+//!   The Knowns of an initial unknown are the inputs, the variables with `initial="exact"`
+//!   and the independent variable (XSD annotation of `InitialUnknowns/Unknown`); the
+//!   table does not record which of those an initial output depends on (the initial states
+//!   are built by [`Model::new`] from the parameters *and* the inputs), so any explicit list
+//!   could be wrong, while the omitted attribute is always right;
+//! - empty `<Outputs>`, `<Derivatives>` and `<InitialUnknowns>` elements are never written.
+
+use crate::Model;
+use crate::vars::{
+    Causality, Dependencies, Initial, LOG_CATEGORIES, ModelInfo, UNITS, UnitDef, VarType, Variability, Variable,
+};
+use sha2::{Digest, Sha256};
+use std::fmt::Write as _;
+
+/// `generationDateAndTime` of every model description (an `xs:dateTime`).
+///
+/// Fixed, not the build time, so that builds are reproducible: the same sources give the
+/// same `modelDescription.xml`, hence the same GUID, and the checked-in copy under
+/// `modelDescription/` matches the generated one byte for byte. Change it together with a
+/// release if a date closer to the build is wanted.
+pub const GENERATION_DATE: &str = "2026-12-13T00:00:00Z";
+
+/// `generationTool` of every model description.
+pub const GENERATION_TOOL: &str = concat!("auv-cmg-fmu ", env!("CARGO_PKG_VERSION"), " (fmu-runtime)");
+
+/// The `guid` attribute written while the GUID itself is computed.
+const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
+
+/// The `modelDescription.xml` of a model, with its GUID.
+pub fn model_description<M: Model>() -> String {
+    model_description_of(&M::INFO, M::variables())
+}
+
+/// The GUID of a model: `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}` from the first 16 bytes
+/// of the SHA-256 of its model description rendered with a fixed placeholder GUID.
+///
+/// A pure function of the model's static data (no cache); cheap enough to call in
+/// `fmi2Instantiate`.
+pub fn guid<M: Model>() -> String {
+    guid_of(&M::INFO, M::variables())
+}
+
+/// [`model_description`] from the model's data instead of its type.
+pub fn model_description_of(info: &ModelInfo, vars: &[Variable]) -> String {
+    render(info, vars, &guid_of(info, vars))
+}
+
+/// [`guid`] from the model's data instead of its type.
+pub fn guid_of(info: &ModelInfo, vars: &[Variable]) -> String {
+    let digest = Sha256::digest(render(info, vars, GUID_PLACEHOLDER).as_bytes());
+    let mut s = String::with_capacity(38);
+    s.push('{');
+    for (i, b) in digest[..16].iter().enumerate() {
+        if matches!(i, 4 | 6 | 8 | 10) {
+            s.push('-');
+        }
+        let _ = write!(s, "{b:02x}");
+    }
+    s.push('}');
+    s
+}
+
+/// The `initial` a variable has in the sense of the standard: the attribute if given,
+/// otherwise the default of FMI 2.0 §2.2.7 for its causality and variability (`None` for
+/// inputs, which have no `initial`).
+pub fn effective_initial(v: &Variable) -> Option<Initial> {
+    v.initial.or(match (v.causality, v.variability) {
+        (Causality::Input, _) => None,
+        (Causality::Parameter, _) => Some(Initial::Exact),
+        (_, Variability::Constant) => Some(Initial::Exact),
+        _ => Some(Initial::Calculated),
+    })
+}
+
+/// Whether the model description gives the variable a `start` attribute: always, unless
+/// its effective `initial` is `calculated`.
+pub fn writes_start(v: &Variable) -> bool {
+    effective_initial(v) != Some(Initial::Calculated)
+}
+
+/// The 1-based indices (in `ModelVariables`) of the Knowns an output depends on at
+/// communication points: `Some(vec![])` for [`Dependencies::StatesOnly`], the sorted
+/// indices of the named inputs for [`Dependencies::Inputs`], `None` ("depends on all
+/// Knowns", no attribute) when the variable declares nothing or names a variable that is
+/// not an input of the table (which `check_table` reports).
+pub fn output_dependencies(vars: &[Variable], v: &Variable) -> Option<Vec<usize>> {
+    match v.dependencies {
+        Dependencies::NotApplicable => None,
+        Dependencies::StatesOnly => Some(Vec::new()),
+        Dependencies::Inputs(names) => {
+            let mut idx = Vec::with_capacity(names.len());
+            for name in names {
+                let i = vars.iter().position(|w| w.name == *name && w.causality == Causality::Input)?;
+                idx.push(i + 1);
+            }
+            idx.sort_unstable();
+            idx.dedup();
+            Some(idx)
+        }
+    }
+}
+
+/// The 1-based indices of the `InitialUnknowns`: outputs with `initial` approx or
+/// calculated, in index order.
+pub fn initial_unknowns(vars: &[Variable]) -> Vec<usize> {
+    vars.iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            v.causality == Causality::Output
+                && matches!(effective_initial(v), Some(Initial::Approx | Initial::Calculated))
+        })
+        .map(|(i, _)| i + 1)
+        .collect()
+}
+
+/// Formats a Real so that it parses back to the identical `f64`, as a valid `xs:double`.
+///
+/// Uses Rust's shortest round-trip digits: plain decimal notation with at least one
+/// fractional digit (`2.0`, `0.25`, `-1500.0`) for magnitudes in `[1e-5, 1e16)` and zero,
+/// exponent notation otherwise (`1e-7`, `1.5e20`); `INF`, `-INF`, `NaN` for the
+/// non-finite values.
+pub fn format_real(x: f64) -> String {
+    if x.is_nan() {
+        return "NaN".to_owned();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 { "INF" } else { "-INF" }.to_owned();
+    }
+    let a = x.abs();
+    if a == 0.0 || (1e-5..1e16).contains(&a) {
+        let mut s = format!("{x}");
+        if !s.contains('.') {
+            s.push_str(".0");
+        }
+        s
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// Escapes a string for a double-quoted XML attribute value. Tabs and line breaks become
+/// character references (so attribute-value normalisation keeps them); characters that
+/// XML 1.0 does not allow become U+FFFD.
+pub fn escape_attr(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\t' => out.push_str("&#9;"),
+            '\n' => out.push_str("&#10;"),
+            '\r' => out.push_str("&#13;"),
+            c if (c as u32) < 0x20 || c == '\u{FFFE}' || c == '\u{FFFF}' => out.push('\u{FFFD}'),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// An element being written: `<name a="v" ...` and then `/>` or `>`.
+struct Tag<'a> {
+    out: &'a mut String,
+}
+
+impl<'a> Tag<'a> {
+    fn open(out: &'a mut String, indent: usize, name: &str) -> Self {
+        for _ in 0..indent {
+            out.push_str("  ");
+        }
+        out.push('<');
+        out.push_str(name);
+        Tag { out }
+    }
+
+    fn attr(self, name: &str, value: &str) -> Self {
+        self.out.push(' ');
+        self.out.push_str(name);
+        self.out.push_str("=\"");
+        self.out.push_str(&escape_attr(value));
+        self.out.push('"');
+        self
+    }
+
+    /// The attribute only when `value` is not empty.
+    fn attr_nonempty(self, name: &str, value: &str) -> Self {
+        if value.is_empty() { self } else { self.attr(name, value) }
+    }
+
+    fn attr_opt(self, name: &str, value: Option<String>) -> Self {
+        match value {
+            Some(v) => self.attr(name, &v),
+            None => self,
+        }
+    }
+
+    fn attr_bool(self, name: &str, value: bool) -> Self {
+        self.attr(name, if value { "true" } else { "false" })
+    }
+
+    /// `/>` and a newline.
+    fn close(self) {
+        self.out.push_str("/>\n");
+    }
+
+    /// `>` and a newline: children follow, then [`end`].
+    fn children(self) {
+        self.out.push_str(">\n");
+    }
+}
+
+fn end(out: &mut String, indent: usize, name: &str) {
+    for _ in 0..indent {
+        out.push_str("  ");
+    }
+    out.push_str("</");
+    out.push_str(name);
+    out.push_str(">\n");
+}
+
+fn format_integer(x: f64) -> String {
+    format!("{}", x as i64)
+}
+
+/// Base-unit attribute names in the order of [`UnitDef::base`].
+const BASE_UNITS: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
+
+fn write_unit(out: &mut String, u: &UnitDef) {
+    Tag::open(out, 2, "Unit").attr("name", u.name).children();
+    let mut base = Tag::open(out, 3, "BaseUnit");
+    for (name, exp) in BASE_UNITS.iter().zip(u.base) {
+        if exp != 0 {
+            base = base.attr(name, &exp.to_string());
+        }
+    }
+    if u.factor != 1.0 {
+        base = base.attr("factor", &format_real(u.factor));
+    }
+    base.close();
+    for (name, factor) in u.display {
+        Tag::open(out, 3, "DisplayUnit").attr("name", name).attr("factor", &format_real(*factor)).close();
+    }
+    end(out, 2, "Unit");
+}
+
+/// Renders the whole model description with the given `guid`.
+fn render(info: &ModelInfo, vars: &[Variable], guid: &str) -> String {
+    let mut out = String::with_capacity(1024 + 400 * vars.len());
+    out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    Tag::open(&mut out, 0, "fmiModelDescription")
+        .attr("fmiVersion", "2.0")
+        .attr("modelName", info.model_identifier)
+        .attr("guid", guid)
+        .attr_nonempty("description", info.description)
+        .attr_nonempty("author", info.author)
+        .attr_nonempty("version", info.version)
+        .attr_nonempty("copyright", info.copyright)
+        .attr_nonempty("license", info.license)
+        .attr("generationTool", GENERATION_TOOL)
+        .attr("generationDateAndTime", GENERATION_DATE)
+        .attr("variableNamingConvention", "structured")
+        .attr("numberOfEventIndicators", "0")
+        .children();
+
+    Tag::open(&mut out, 1, "CoSimulation")
+        .attr("modelIdentifier", info.model_identifier)
+        .attr_bool("needsExecutionTool", false)
+        .attr_bool("canHandleVariableCommunicationStepSize", true)
+        .attr_bool("canInterpolateInputs", false)
+        .attr("maxOutputDerivativeOrder", "0")
+        .attr_bool("canRunAsynchronuously", false)
+        .attr_bool("canBeInstantiatedOnlyOncePerProcess", false)
+        .attr_bool("canNotUseMemoryManagementFunctions", true)
+        .attr_bool("canGetAndSetFMUstate", info.can_get_and_set_fmu_state)
+        .attr_bool("canSerializeFMUstate", info.can_serialize_fmu_state)
+        .attr_bool("providesDirectionalDerivative", false)
+        .close();
+
+    // Units: those of the table that a Real variable uses, in table order, then any
+    // unknown unit name (reported by `check_table`) declared bare so that it is at least
+    // declared.
+    let used: Vec<&str> = vars.iter().filter(|v| v.ty == VarType::Real).filter_map(|v| v.unit).collect();
+    let mut unknown_units: Vec<&str> = Vec::new();
+    for u in &used {
+        if !UNITS.iter().any(|d| d.name == *u) && !unknown_units.contains(u) {
+            unknown_units.push(u);
+        }
+    }
+    if !used.is_empty() {
+        Tag::open(&mut out, 1, "UnitDefinitions").children();
+        for u in UNITS.iter().filter(|d| used.contains(&d.name)) {
+            write_unit(&mut out, u);
+        }
+        for u in unknown_units {
+            Tag::open(&mut out, 2, "Unit").attr("name", u).close();
+        }
+        end(&mut out, 1, "UnitDefinitions");
+    }
+
+    if !LOG_CATEGORIES.is_empty() {
+        Tag::open(&mut out, 1, "LogCategories").children();
+        for c in LOG_CATEGORIES {
+            Tag::open(&mut out, 2, "Category").attr("name", c.name).attr_nonempty("description", c.description).close();
+        }
+        end(&mut out, 1, "LogCategories");
+    }
+
+    let de = &info.default_experiment;
+    Tag::open(&mut out, 1, "DefaultExperiment")
+        .attr("startTime", &format_real(de.start_time))
+        .attr("stopTime", &format_real(de.stop_time))
+        .attr("tolerance", &format_real(de.tolerance))
+        .attr("stepSize", &format_real(de.step_size))
+        .close();
+
+    Tag::open(&mut out, 1, "ModelVariables").children();
+    for v in vars {
+        Tag::open(&mut out, 2, "ScalarVariable")
+            .attr("name", v.name)
+            .attr("valueReference", &v.vr.to_string())
+            .attr_nonempty("description", v.description)
+            .attr("causality", v.causality.as_str())
+            .attr("variability", v.variability.as_str())
+            .attr_opt("initial", v.initial.map(|i| i.as_str().to_owned()))
+            .children();
+        let start = writes_start(v).then_some(v.start);
+        let tag = Tag::open(&mut out, 3, v.ty.element());
+        match v.ty {
+            VarType::Real => tag
+                .attr_opt("unit", v.unit.map(str::to_owned))
+                .attr_opt("displayUnit", v.unit.and(v.display_unit).map(str::to_owned))
+                .attr_opt("min", v.min.map(format_real))
+                .attr_opt("max", v.max.map(format_real))
+                .attr_opt("start", start.map(format_real)),
+            VarType::Integer => tag
+                .attr_opt("min", v.min.map(format_integer))
+                .attr_opt("max", v.max.map(format_integer))
+                .attr_opt("start", start.map(format_integer)),
+            VarType::Boolean => {
+                tag.attr_opt("start", start.map(|s| if s != 0.0 { "true" } else { "false" }.to_owned()))
+            }
+        }
+        .close();
+        end(&mut out, 2, "ScalarVariable");
+    }
+    end(&mut out, 1, "ModelVariables");
+
+    let outputs: Vec<(usize, &Variable)> =
+        vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, v)| (i + 1, v)).collect();
+    let initial = initial_unknowns(vars);
+    if outputs.is_empty() && initial.is_empty() {
+        Tag::open(&mut out, 1, "ModelStructure").close();
+    } else {
+        Tag::open(&mut out, 1, "ModelStructure").children();
+        if !outputs.is_empty() {
+            Tag::open(&mut out, 2, "Outputs").children();
+            for (index, v) in outputs {
+                let mut tag = Tag::open(&mut out, 3, "Unknown").attr("index", &index.to_string());
+                if let Some(deps) = output_dependencies(vars, v) {
+                    let list: Vec<String> = deps.iter().map(usize::to_string).collect();
+                    tag = tag.attr("dependencies", &list.join(" "));
+                    if !deps.is_empty() {
+                        tag = tag.attr("dependenciesKind", &vec!["dependent"; deps.len()].join(" "));
+                    }
+                }
+                tag.close();
+            }
+            end(&mut out, 2, "Outputs");
+        }
+        if !initial.is_empty() {
+            Tag::open(&mut out, 2, "InitialUnknowns").children();
+            for index in initial {
+                Tag::open(&mut out, 3, "Unknown").attr("index", &index.to_string()).close();
+            }
+            end(&mut out, 2, "InitialUnknowns");
+        }
+        end(&mut out, 1, "ModelStructure");
+    }
+
+    end(&mut out, 0, "fmiModelDescription");
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vars::{DefaultExperiment, check_table};
+
+    const fn var(
+        name: &'static str,
+        vr: u32,
+        ty: VarType,
+        causality: Causality,
+        variability: Variability,
+        initial: Option<Initial>,
+        start: f64,
+    ) -> Variable {
+        Variable {
+            name,
+            vr,
+            ty,
+            causality,
+            variability,
+            initial,
+            start,
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "a variable",
+            dependencies: Dependencies::NotApplicable,
+        }
+    }
+
+    use Causality as C;
+    use VarType as T;
+    use Variability as V;
+
+    static VARS: &[Variable] = &[
+        // 1
+        Variable {
+            unit: Some("m"),
+            min: Some(0.5),
+            max: Some(1e20),
+            description: "Length \"L\" <of> the hull & more\nsecond line",
+            ..var("geometry.length", 0, T::Real, C::Parameter, V::Fixed, Some(Initial::Exact), 2.0)
+        },
+        // 2
+        Variable {
+            unit: Some("1/s"),
+            ..var("gain.k", 1, T::Real, C::Parameter, V::Tunable, Some(Initial::Exact), 0.1)
+        },
+        // 3
+        Variable {
+            min: Some(1.0),
+            max: Some(10.0),
+            ..var("solver.substeps", 2, T::Integer, C::Parameter, V::Fixed, Some(Initial::Exact), 4.0)
+        },
+        // 4
+        var("enable", 3, T::Boolean, C::Parameter, V::Fixed, Some(Initial::Exact), 1.0),
+        // 5
+        Variable {
+            unit: Some("rad"),
+            display_unit: Some("deg"),
+            ..var("u[1]", 4, T::Real, C::Input, V::Continuous, None, 0.0)
+        },
+        // 6
+        var("u[2]", 5, T::Real, C::Input, V::Continuous, None, -1.5e-7),
+        // 7
+        Variable {
+            unit: Some("rad/s"),
+            dependencies: Dependencies::StatesOnly,
+            ..var("y.state", 6, T::Real, C::Output, V::Continuous, Some(Initial::Calculated), 0.0)
+        },
+        // 8
+        Variable {
+            dependencies: Dependencies::Inputs(&["u[2]", "u[1]"]),
+            ..var("y.feedthrough", 7, T::Real, C::Output, V::Continuous, Some(Initial::Calculated), 0.0)
+        },
+        // 9
+        Variable {
+            dependencies: Dependencies::StatesOnly,
+            ..var("y.saturated", 8, T::Boolean, C::Output, V::Discrete, Some(Initial::Exact), 0.0)
+        },
+        // 10
+        Variable {
+            dependencies: Dependencies::Inputs(&["u[1]"]),
+            ..var("y.mode", 9, T::Integer, C::Output, V::Discrete, Some(Initial::Approx), 2.0)
+        },
+        // 11
+        var("internal.x", 10, T::Real, C::Local, V::Continuous, Some(Initial::Calculated), 0.0),
+    ];
+
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "TestModel",
+        description: "A test model",
+        author: "Someone <someone@example.invalid>",
+        version: "0.1.0",
+        copyright: "(c) 2026",
+        license: "MIT OR Apache-2.0",
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, tolerance: 1e-6, step_size: 0.01 },
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: false,
+    };
+
+    #[derive(Clone)]
+    struct TestModel;
+
+    impl Model for TestModel {
+        const INFO: ModelInfo = INFO;
+        fn variables() -> &'static [Variable] {
+            VARS
+        }
+        fn state_names() -> &'static [&'static str] {
+            &[]
+        }
+        fn new(_: &[f64], _: f64) -> Result<Self, String> {
+            Ok(TestModel)
+        }
+        fn do_step(&mut self, _: &[f64], _: f64, _: f64) -> Result<(), String> {
+            Ok(())
+        }
+        fn outputs(&self, _: &mut [f64], _: f64) {}
+        fn states(&self) -> &[f64] {
+            &[]
+        }
+        fn set_states(&mut self, _: &[f64]) {}
+    }
+
+    fn children<'a, 'i>(n: roxmltree::Node<'a, 'i>) -> Vec<roxmltree::Node<'a, 'i>> {
+        n.children().filter(|c| c.is_element()).collect()
+    }
+
+    fn names(nodes: &[roxmltree::Node]) -> Vec<String> {
+        nodes.iter().map(|n| n.tag_name().name().to_owned()).collect()
+    }
+
+    fn child<'a, 'i>(n: roxmltree::Node<'a, 'i>, name: &str) -> roxmltree::Node<'a, 'i> {
+        children(n)
+            .into_iter()
+            .find(|c| c.has_tag_name(name))
+            .unwrap_or_else(|| panic!("no <{name}> in <{}>", n.tag_name().name()))
+    }
+
+    #[test]
+    fn test_table_is_sound() {
+        assert_eq!(check_table(VARS), Vec::<String>::new());
+    }
+
+    #[test]
+    fn well_formed_and_in_schema_order() {
+        let xml = model_description::<TestModel>();
+        let doc = roxmltree::Document::parse(&xml).expect("well-formed XML");
+        let root = doc.root_element();
+        assert!(root.has_tag_name("fmiModelDescription"));
+        assert_eq!(
+            names(&children(root)),
+            [
+                "CoSimulation",
+                "UnitDefinitions",
+                "LogCategories",
+                "DefaultExperiment",
+                "ModelVariables",
+                "ModelStructure"
+            ]
+        );
+        assert_eq!(root.attribute("fmiVersion"), Some("2.0"));
+        assert_eq!(root.attribute("modelName"), Some("TestModel"));
+        assert_eq!(root.attribute("guid"), Some(guid::<TestModel>().as_str()));
+        assert_eq!(root.attribute("author"), Some("Someone <someone@example.invalid>"));
+        assert_eq!(root.attribute("generationDateAndTime"), Some(GENERATION_DATE));
+        assert_eq!(root.attribute("variableNamingConvention"), Some("structured"));
+        assert_eq!(root.attribute("numberOfEventIndicators"), Some("0"));
+        let tool = root.attribute("generationTool").unwrap();
+        assert!(tool.starts_with("auv-cmg-fmu ") && tool.ends_with(" (fmu-runtime)"), "{tool}");
+
+        let cs = child(root, "CoSimulation");
+        assert_eq!(cs.attribute("modelIdentifier"), Some("TestModel"));
+        assert_eq!(cs.attribute("canGetAndSetFMUstate"), Some("true"));
+        assert_eq!(cs.attribute("canSerializeFMUstate"), Some("false"));
+        assert_eq!(cs.attribute("canBeInstantiatedOnlyOncePerProcess"), Some("false"));
+        assert_eq!(cs.attribute("canNotUseMemoryManagementFunctions"), Some("true"));
+        assert_eq!(cs.attribute("canHandleVariableCommunicationStepSize"), Some("true"));
+
+        let de = child(root, "DefaultExperiment");
+        assert_eq!(de.attribute("stopTime"), Some("10.0"));
+        assert_eq!(de.attribute("tolerance").unwrap().parse::<f64>(), Ok(1e-6));
+        assert_eq!(de.attribute("stepSize"), Some("0.01"));
+
+        let cats = children(child(root, "LogCategories"));
+        assert_eq!(cats.len(), LOG_CATEGORIES.len());
+        for (c, l) in cats.iter().zip(LOG_CATEGORIES) {
+            assert_eq!(c.attribute("name"), Some(l.name));
+            assert_eq!(c.attribute("description"), Some(l.description));
+        }
+    }
+
+    #[test]
+    fn units_declared_are_exactly_those_used() {
+        let xml = model_description::<TestModel>();
+        let doc = roxmltree::Document::parse(&xml).unwrap();
+        let units = children(child(doc.root_element(), "UnitDefinitions"));
+        let unit_names: Vec<_> = units.iter().map(|u| u.attribute("name").unwrap()).collect();
+        // Table order of UNITS, each once.
+        assert_eq!(unit_names, ["m", "rad", "rad/s", "1/s"]);
+        let rad = units[1];
+        let rad_children = children(rad);
+        assert_eq!(names(&rad_children), ["BaseUnit", "DisplayUnit"]);
+        let base = rad_children[0];
+        assert_eq!(base.attribute("rad"), Some("1"));
+        assert_eq!(base.attributes().count(), 1, "zero exponents and factor 1 omitted");
+        let deg = rad_children[1];
+        assert_eq!(deg.attribute("name"), Some("deg"));
+        assert_eq!(deg.attribute("factor").unwrap().parse::<f64>(), Ok(57.295_779_513_082_32));
+        let per_s = children(units[3])[0];
+        assert_eq!(per_s.attribute("s"), Some("-1"));
+    }
+
+    #[test]
+    fn variables_and_attributes() {
+        let xml = model_description::<TestModel>();
+        let doc = roxmltree::Document::parse(&xml).unwrap();
+        let svs = children(child(doc.root_element(), "ModelVariables"));
+        assert_eq!(svs.len(), VARS.len());
+        for (sv, v) in svs.iter().zip(VARS) {
+            assert!(sv.has_tag_name("ScalarVariable"));
+            assert_eq!(sv.attribute("name"), Some(v.name));
+            assert_eq!(sv.attribute("valueReference"), Some(v.vr.to_string().as_str()));
+            assert_eq!(sv.attribute("description"), Some(v.description));
+            assert_eq!(sv.attribute("causality"), Some(v.causality.as_str()));
+            assert_eq!(sv.attribute("variability"), Some(v.variability.as_str()));
+            assert_eq!(sv.attribute("initial"), v.initial.map(Initial::as_str));
+            let ty = children(*sv);
+            assert_eq!(ty.len(), 1);
+            let ty = ty[0];
+            assert_eq!(ty.tag_name().name(), v.ty.element());
+            assert_eq!(ty.attribute("start").is_some(), v.has_start(), "{}", v.name);
+        }
+        // Escaping survives the round trip, including the line break.
+        assert_eq!(svs[0].attribute("description"), Some(VARS[0].description));
+        let real = children(svs[0])[0];
+        assert_eq!(real.attribute("unit"), Some("m"));
+        assert_eq!(real.attribute("min"), Some("0.5"));
+        assert_eq!(real.attribute("max"), Some("1e20"));
+        assert_eq!(real.attribute("start"), Some("2.0"));
+        let int = children(svs[2])[0];
+        assert_eq!(int.attribute("start"), Some("4"));
+        assert_eq!(int.attribute("min"), Some("1"));
+        assert_eq!(int.attribute("max"), Some("10"));
+        let boolean = children(svs[3])[0];
+        assert_eq!(boolean.attribute("start"), Some("true"));
+        assert_eq!(children(svs[8])[0].attribute("start"), Some("false"));
+        let input = children(svs[4])[0];
+        assert_eq!(input.attribute("displayUnit"), Some("deg"));
+        assert_eq!(input.attribute("start"), Some("0.0"));
+        assert_eq!(svs[4].attribute("initial"), None, "inputs never get initial");
+        let small = children(svs[5])[0];
+        assert_eq!(small.attribute("start").unwrap().parse::<f64>(), Ok(-1.5e-7));
+        // initial="calculated": no start.
+        assert_eq!(children(svs[6])[0].attribute("start"), None);
+        assert_eq!(children(svs[10])[0].attribute("start"), None);
+    }
+
+    #[test]
+    fn model_structure_indices_and_dependencies() {
+        let xml = model_description::<TestModel>();
+        let doc = roxmltree::Document::parse(&xml).unwrap();
+        let ms = child(doc.root_element(), "ModelStructure");
+        assert_eq!(names(&children(ms)), ["Outputs", "InitialUnknowns"], "no empty Derivatives");
+        let outputs: Vec<_> = children(child(ms, "Outputs"))
+            .iter()
+            .map(|u| {
+                (
+                    u.attribute("index").unwrap().to_owned(),
+                    u.attribute("dependencies").map(str::to_owned),
+                    u.attribute("dependenciesKind").map(str::to_owned),
+                )
+            })
+            .collect();
+        let s = |x: &str| Some(x.to_owned());
+        assert_eq!(
+            outputs,
+            [
+                ("7".to_owned(), s(""), None),
+                ("8".to_owned(), s("5 6"), s("dependent dependent")),
+                ("9".to_owned(), s(""), None),
+                ("10".to_owned(), s("5"), s("dependent")),
+            ]
+        );
+        // Outputs with initial approx/calculated; the exact one (9) is a Known.
+        let iu = children(child(ms, "InitialUnknowns"));
+        let idx: Vec<_> = iu.iter().map(|u| u.attribute("index").unwrap()).collect();
+        assert_eq!(idx, ["7", "8", "10"]);
+        assert!(iu.iter().all(|u| u.attributes().count() == 1), "no dependencies attribute");
+        // Indices point at the right variables.
+        let svs = children(child(doc.root_element(), "ModelVariables"));
+        assert_eq!(svs[7 - 1].attribute("name"), Some("y.state"));
+        assert_eq!(svs[5 - 1].attribute("name"), Some("u[1]"));
+        assert_eq!(svs[6 - 1].attribute("name"), Some("u[2]"));
+    }
+
+    #[test]
+    fn unresolvable_dependencies_fall_back_to_all_knowns() {
+        let v = Variable { dependencies: Dependencies::Inputs(&["geometry.length"]), ..VARS[7] };
+        assert_eq!(output_dependencies(VARS, &v), None);
+        let v = Variable { dependencies: Dependencies::NotApplicable, ..VARS[7] };
+        assert_eq!(output_dependencies(VARS, &v), None);
+    }
+
+    #[test]
+    fn no_empty_structure_elements() {
+        let vars = [var("p", 0, T::Real, C::Parameter, V::Fixed, Some(Initial::Exact), 1.0)];
+        let xml = model_description_of(&INFO, &vars);
+        assert!(!xml.contains("<Outputs"));
+        assert!(!xml.contains("<InitialUnknowns"));
+        assert!(!xml.contains("<Derivatives"));
+        assert!(!xml.contains("<UnitDefinitions"));
+        assert!(xml.contains("<ModelStructure/>"));
+        roxmltree::Document::parse(&xml).unwrap();
+    }
+
+    #[test]
+    fn guid_is_stable_and_tracks_the_description() {
+        let g = guid::<TestModel>();
+        assert_eq!(g, guid::<TestModel>());
+        assert_eq!(model_description::<TestModel>(), model_description::<TestModel>());
+        assert_eq!(g.len(), 38);
+        let hex: String = g.chars().filter(|c| c.is_ascii_hexdigit()).collect();
+        assert_eq!(hex.len(), 32);
+        assert!(g.starts_with('{') && g.ends_with('}'));
+        assert_eq!(g.split('-').map(str::len).collect::<Vec<_>>(), [9, 4, 4, 4, 13], "{g}");
+
+        let mut vars = VARS.to_vec();
+        vars[1].start = 0.2;
+        assert_ne!(guid_of(&INFO, &vars), g, "start value change");
+        let mut vars = VARS.to_vec();
+        vars[6].dependencies = Dependencies::Inputs(&["u[1]"]);
+        assert_ne!(guid_of(&INFO, &vars), g, "dependency change");
+        let mut vars = VARS.to_vec();
+        vars[4].name = "v[1]";
+        assert_ne!(guid_of(&INFO, &vars), g, "name change");
+        let info = ModelInfo { model_identifier: "Other", ..INFO };
+        assert_ne!(guid_of(&info, VARS), g, "model identifier change");
+    }
+
+    #[test]
+    fn guid_is_fast() {
+        let t = std::time::Instant::now();
+        let n = 20;
+        for _ in 0..n {
+            std::hint::black_box(guid::<TestModel>());
+        }
+        // Generous bound for unoptimised test builds; well below 1 ms in release.
+        assert!(t.elapsed() / n < std::time::Duration::from_millis(5), "{:?}", t.elapsed() / n);
+    }
+
+    #[test]
+    fn reals_round_trip() {
+        let mut cases = vec![
+            0.0,
+            -0.0,
+            1.0,
+            2.0,
+            -1500.0,
+            0.1,
+            1.0 / 3.0,
+            1e-5,
+            9.99e-6,
+            1e15,
+            1e16,
+            123456789012345680.0,
+            f64::MIN_POSITIVE,
+            5e-324,
+            f64::MAX,
+            f64::MIN,
+            f64::EPSILON,
+            57.295_779_513_082_32,
+            std::f64::consts::PI,
+        ];
+        // Deterministic pseudo-random bit patterns (xorshift64*).
+        let mut s: u64 = 0x9E37_79B9_7F4A_7C15;
+        for _ in 0..20_000 {
+            s ^= s >> 12;
+            s ^= s << 25;
+            s ^= s >> 27;
+            let x = f64::from_bits(s.wrapping_mul(0x2545_F491_4F6C_DD1D));
+            if x.is_finite() {
+                cases.push(x);
+            }
+        }
+        for x in cases {
+            let t = format_real(x);
+            let y: f64 = t.parse().unwrap_or_else(|e| panic!("{t}: {e}"));
+            assert_eq!(y.to_bits(), x.to_bits(), "{x:?} -> {t}");
+            assert!(t.contains('.') || t.contains('e'), "{t}");
+        }
+        assert_eq!(format_real(2.0), "2.0");
+        assert_eq!(format_real(0.25), "0.25");
+        assert_eq!(format_real(1e-7), "1e-7");
+        assert_eq!(format_real(1.5e20), "1.5e20");
+        assert_eq!(format_real(f64::INFINITY), "INF");
+        assert_eq!(format_real(f64::NEG_INFINITY), "-INF");
+        assert_eq!(format_real(f64::NAN), "NaN");
+    }
+
+    #[test]
+    fn attribute_escaping() {
+        assert_eq!(escape_attr("a&b<c>d\"e'f"), "a&amp;b&lt;c&gt;d&quot;e'f");
+        assert_eq!(escape_attr("x\ty\nz\r"), "x&#9;y&#10;z&#13;");
+        assert_eq!(escape_attr("bell\u{7}"), "bell\u{FFFD}");
+        assert_eq!(escape_attr("Ω ≤ 1"), "Ω ≤ 1");
+    }
+
+    #[test]
+    fn effective_initial_defaults() {
+        let local = var("l", 0, T::Real, C::Local, V::Continuous, None, 0.0);
+        assert_eq!(effective_initial(&local), Some(Initial::Calculated));
+        assert!(!writes_start(&local));
+        let constant = var("c", 0, T::Real, C::Local, V::Constant, None, 3.0);
+        assert_eq!(effective_initial(&constant), Some(Initial::Exact));
+        let input = var("i", 0, T::Real, C::Input, V::Continuous, None, 0.0);
+        assert_eq!(effective_initial(&input), None);
+        assert!(writes_start(&input));
+    }
+}
