@@ -1,0 +1,102 @@
+//! Deterministic zip archives, and the content of an `.fmu`.
+
+use crate::docs;
+use crate::spec::FmuSpec;
+use std::io::{Cursor, Write};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, System, ZipWriter};
+
+/// One file of an archive.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Entry {
+    /// Path inside the archive: `/`-separated, relative, no `.`/`..` components.
+    pub name: String,
+    pub data: Vec<u8>,
+    /// Unix mode 0o755 instead of 0o644.
+    pub executable: bool,
+}
+
+impl Entry {
+    pub fn file(name: impl Into<String>, data: impl Into<Vec<u8>>) -> Self {
+        Entry { name: name.into(), data: data.into(), executable: false }
+    }
+
+    pub fn executable(name: impl Into<String>, data: impl Into<Vec<u8>>) -> Self {
+        Entry { name: name.into(), data: data.into(), executable: true }
+    }
+}
+
+/// The modification time of every entry: the model descriptions'
+/// `generationDateAndTime` ([`fmu_runtime::xml::GENERATION_DATE`]), so that archives do
+/// not depend on when or where they were built.
+pub fn timestamp() -> DateTime {
+    let d = fmu_runtime::xml::GENERATION_DATE;
+    let num = |r: std::ops::Range<usize>| d.get(r).and_then(|s| s.parse::<u16>().ok());
+    let parsed = (|| {
+        DateTime::from_date_and_time(
+            num(0..4)?,
+            u8::try_from(num(5..7)?).ok()?,
+            u8::try_from(num(8..10)?).ok()?,
+            u8::try_from(num(11..13)?).ok()?,
+            u8::try_from(num(14..16)?).ok()?,
+            u8::try_from(num(17..19)?).ok()?,
+        )
+        .ok()
+    })();
+    parsed.unwrap_or(DateTime::DEFAULT)
+}
+
+/// Checks an entry name against the rules of FMI archives (FMPy's validation, the FMI
+/// Implementers' Guide): relative, `/` separators, no empty, `.` or `..` components.
+pub fn check_entry_name(name: &str) -> Result<(), String> {
+    if name.is_empty()
+        || name.contains('\\')
+        || name.starts_with('/')
+        || name.split('/').any(|c| c.is_empty() || c == "." || c == "..")
+    {
+        return Err(format!("illegal archive entry name {name:?}"));
+    }
+    Ok(())
+}
+
+/// Writes a zip archive that depends only on the entries: sorted by name, fixed
+/// timestamps ([`timestamp`]), fixed permissions and "made by" system, deflate at a fixed
+/// level, no directory entries, no extra fields.
+pub fn zip_deterministic(mut entries: Vec<Entry>) -> Result<Vec<u8>, String> {
+    entries.sort_by(|a, b| a.name.cmp(&b.name));
+    for (i, e) in entries.iter().enumerate() {
+        check_entry_name(&e.name)?;
+        if i > 0 && entries[i - 1].name == e.name {
+            return Err(format!("duplicate archive entry {}", e.name));
+        }
+    }
+    let base = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .compression_level(Some(9))
+        .last_modified_time(timestamp())
+        .system(System::Unix);
+    let mut zip = ZipWriter::new(Cursor::new(Vec::new()));
+    for e in &entries {
+        let options = base.unix_permissions(if e.executable { 0o755 } else { 0o644 });
+        zip.start_file(e.name.as_str(), options).map_err(|err| format!("zip {}: {err}", e.name))?;
+        zip.write_all(&e.data).map_err(|err| format!("zip {}: {err}", e.name))?;
+    }
+    let cursor = zip.finish().map_err(|err| format!("zip: {err}"))?;
+    Ok(cursor.into_inner())
+}
+
+/// The files of an `.fmu` for `spec` with the shared library `library` built for
+/// `platform` (e.g. `"linux64"`) with extension `ext` (e.g. `"so"`).
+pub fn fmu_entries(spec: &FmuSpec, platform: &str, ext: &str, library: Vec<u8>) -> Vec<Entry> {
+    let id = spec.model_identifier;
+    vec![
+        Entry::file("modelDescription.xml", (spec.model_description)()),
+        Entry::executable(format!("binaries/{platform}/{id}.{ext}"), library),
+        Entry::file("documentation/index.html", docs::index_html(spec, &[platform])),
+    ]
+}
+
+/// The bytes of the `.fmu` for `spec` (see [`fmu_entries`]).
+pub fn fmu_archive(spec: &FmuSpec, platform: &str, ext: &str, library: Vec<u8>) -> Result<Vec<u8>, String> {
+    zip_deterministic(fmu_entries(spec, platform, ext, library))
+}

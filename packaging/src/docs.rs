@@ -1,0 +1,255 @@
+//! `documentation/index.html`: a self-contained page generated from the same data as the
+//! model description.
+
+use crate::spec::FmuSpec;
+use fmu_runtime::xml::{self, GENERATION_DATE, GENERATION_TOOL};
+use fmu_runtime::{Causality, Dependencies, LOG_CATEGORIES, VarType, Variable};
+use std::fmt::Write as _;
+
+/// Marks the start of the model's own documentation fragment ([`FmuSpec::doc_html`]).
+pub const FRAGMENT_BEGIN: &str = "<!-- BEGIN model documentation fragment (FmuSpec::doc_html) -->";
+/// Marks the end of the model's own documentation fragment.
+pub const FRAGMENT_END: &str = "<!-- END model documentation fragment -->";
+
+/// Escapes text for HTML element content and double-quoted attributes.
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+const STYLE: &str = "\
+body{font-family:system-ui,-apple-system,'Segoe UI',Roboto,sans-serif;margin:2em auto;max-width:78em;padding:0 1em;color:#1b1b1b;line-height:1.45}
+h1{margin-bottom:.2em}h2{margin-top:1.8em;border-bottom:1px solid #ccc;padding-bottom:.2em}
+p.lead{font-size:1.1em;color:#444;margin-top:0}
+table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.92em}
+th,td{border:1px solid #d0d0d0;padding:.3em .6em;text-align:left;vertical-align:top}
+th{background:#f2f2f2}tbody tr:nth-child(even){background:#fafafa}
+td.num{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}
+code,td.name{font-family:ui-monospace,SFMono-Regular,Menlo,Consolas,monospace;font-size:.95em}
+td.name{white-space:nowrap}
+table.facts th{width:18em;font-weight:normal;background:#f7f7f7}
+footer{margin-top:3em;color:#666;font-size:.85em}
+";
+
+fn yes_no(b: bool) -> &'static str {
+    if b { "yes" } else { "no" }
+}
+
+/// A value of the variable's type as written in the model description.
+fn value(v: &Variable, x: f64) -> String {
+    match v.ty {
+        VarType::Real => xml::format_real(x),
+        VarType::Integer => format!("{}", x as i64),
+        VarType::Boolean => (if x != 0.0 { "true" } else { "false" }).to_owned(),
+    }
+}
+
+fn unit(v: &Variable) -> String {
+    match (v.unit, v.display_unit) {
+        (Some(u), Some(d)) => format!("{} (display {})", escape(u), escape(d)),
+        (Some(u), None) => escape(u),
+        _ => String::new(),
+    }
+}
+
+fn start(v: &Variable) -> String {
+    if xml::writes_start(v) {
+        escape(&value(v, v.start))
+    } else {
+        "<i title=\"initial=calculated: computed by the FMU\">calculated</i>".to_owned()
+    }
+}
+
+fn depends_on(vars: &[Variable], v: &Variable) -> String {
+    match (v.causality, xml::output_dependencies(vars, v)) {
+        (Causality::Output, Some(d)) if d.is_empty() => "no input (states only)".to_owned(),
+        (Causality::Output, Some(_)) => match v.dependencies {
+            Dependencies::Inputs(names) => {
+                names.iter().map(|n| format!("<code>{}</code>", escape(n))).collect::<Vec<_>>().join(", ")
+            }
+            _ => String::new(),
+        },
+        (Causality::Output, None) => "all inputs".to_owned(),
+        _ => String::new(),
+    }
+}
+
+/// A table of variables; `with_dependencies` adds the direct-feedthrough column.
+fn variable_table(out: &mut String, vars: &[Variable], rows: &[&Variable], with_dependencies: bool) {
+    out.push_str("<table>\n<thead><tr><th>Name</th><th>Causality</th><th>Variability</th>");
+    out.push_str("<th>Unit</th><th>Start</th><th>Min</th><th>Max</th><th>Description</th>");
+    if with_dependencies {
+        out.push_str("<th>Output depends on</th>");
+    }
+    out.push_str("</tr></thead>\n<tbody>\n");
+    for v in rows {
+        let opt = |x: Option<f64>| x.map(|x| escape(&value(v, x))).unwrap_or_default();
+        let _ = write!(
+            out,
+            "<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td>\
+             <td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td>{}</td>",
+            escape(v.name),
+            v.causality.as_str(),
+            v.variability.as_str(),
+            unit(v),
+            start(v),
+            opt(v.min),
+            opt(v.max),
+            escape(v.description),
+        );
+        if with_dependencies {
+            let _ = write!(out, "<td>{}</td>", depends_on(vars, v));
+        }
+        out.push_str("</tr>\n");
+    }
+    out.push_str("</tbody>\n</table>\n");
+}
+
+fn fact(out: &mut String, name: &str, value_html: &str) {
+    let _ = writeln!(out, "<tr><th>{name}</th><td>{value_html}</td></tr>");
+}
+
+/// The page for `spec`, whose archive holds binaries for `platforms`.
+pub fn index_html(spec: &FmuSpec, platforms: &[&str]) -> String {
+    let info = &spec.info;
+    let vars = (spec.variables)();
+    let id = escape(spec.model_identifier);
+    let of = |c: Causality| vars.iter().filter(|v| v.causality == c).collect::<Vec<_>>();
+    let (inputs, outputs, parameters, locals) =
+        (of(Causality::Input), of(Causality::Output), of(Causality::Parameter), of(Causality::Local));
+
+    let mut out = String::with_capacity(16 * 1024 + 512 * vars.len());
+    let _ = write!(
+        out,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
+         <title>{id}: FMI 2.0 Co-Simulation FMU</title>\n<style>\n{STYLE}</style>\n</head>\n<body>\n\
+         <header>\n<h1>{id}</h1>\n<p class=\"lead\">{}</p>\n</header>\n",
+        escape(info.description)
+    );
+
+    out.push_str("<nav><p>Contents: <a href=\"#summary\">Summary</a> · ");
+    out.push_str("<a href=\"#model-description\">Model description</a> · ");
+    if !spec.doc_html.is_empty() {
+        out.push_str("<a href=\"#model\">Equations and conventions</a> · ");
+    }
+    out.push_str("<a href=\"#interface\">Interface</a> · <a href=\"#parameters\">Parameters</a> · ");
+    if !locals.is_empty() {
+        out.push_str("<a href=\"#locals\">Other variables</a> · ");
+    }
+    out.push_str("<a href=\"#logging\">Log categories</a></p></nav>\n");
+
+    let de = &info.default_experiment;
+    let mut counts = vec![
+        format!("{} inputs", inputs.len()),
+        format!("{} outputs", outputs.len()),
+        format!("{} parameters", parameters.len()),
+    ];
+    if !locals.is_empty() {
+        counts.push(format!("{} other variables", locals.len()));
+    }
+    let last = counts.pop().unwrap_or_default();
+    let counts = format!("{} and {last}", counts.join(", "));
+    let _ = write!(
+        out,
+        "<section id=\"summary\">\n<h2>Summary</h2>\n<p>An FMI 2.0 Co-Simulation FMU with {counts}. \
+         Default experiment: from {} s to {} s with communication step {} s (tolerance {}).</p>\n\
+         </section>\n",
+        xml::format_real(de.start_time),
+        xml::format_real(de.stop_time),
+        xml::format_real(de.step_size),
+        xml::format_real(de.tolerance),
+    );
+
+    out.push_str("<section id=\"model-description\">\n<h2>Model description</h2>\n<table class=\"facts\">\n<tbody>\n");
+    let code = |s: &str| format!("<code>{}</code>", escape(s));
+    fact(&mut out, "FMI version", "2.0, Co-Simulation");
+    fact(&mut out, "modelIdentifier", &code(spec.model_identifier));
+    fact(&mut out, "GUID", &code(&(spec.guid)()));
+    fact(&mut out, "Version", &escape(info.version));
+    fact(&mut out, "Author", &escape(info.author));
+    fact(&mut out, "Copyright", &escape(info.copyright));
+    fact(&mut out, "License", &escape(info.license));
+    fact(&mut out, "Generation tool", &escape(GENERATION_TOOL));
+    fact(&mut out, "Generation date", &escape(GENERATION_DATE));
+    fact(&mut out, "Variable naming convention", "structured");
+    let platforms: Vec<String> = platforms.iter().map(|p| code(p)).collect();
+    fact(&mut out, "Platforms", &platforms.join(", "));
+    fact(&mut out, "Variable communication step size", "yes");
+    fact(&mut out, "Interpolates inputs", "no (inputs are held over a step)");
+    fact(&mut out, "Get/set FMU state", yes_no(info.can_get_and_set_fmu_state));
+    fact(&mut out, "Serialize FMU state", yes_no(info.can_serialize_fmu_state));
+    fact(&mut out, "Needs execution tool", "no");
+    fact(&mut out, "Only one instance per process", "no");
+    fact(&mut out, "Directional derivatives", "no");
+    out.push_str("</tbody>\n</table>\n</section>\n");
+
+    out.push_str(FRAGMENT_BEGIN);
+    out.push('\n');
+    if !spec.doc_html.is_empty() {
+        out.push_str("<section id=\"model\">\n");
+        out.push_str(spec.doc_html);
+        if !spec.doc_html.ends_with('\n') {
+            out.push('\n');
+        }
+        out.push_str("</section>\n");
+    }
+    out.push_str(FRAGMENT_END);
+    out.push('\n');
+
+    out.push_str("<section id=\"interface\">\n<h2>Interface</h2>\n");
+    let interface: Vec<&Variable> = inputs.iter().chain(&outputs).copied().collect();
+    if interface.is_empty() {
+        out.push_str("<p>No inputs or outputs.</p>\n");
+    } else {
+        out.push_str(
+            "<p>Inputs are held constant over a communication step. \"Output depends on\" \
+             lists the inputs with direct feedthrough (the <code>ModelStructure</code> \
+             dependencies).</p>\n",
+        );
+        variable_table(&mut out, vars, &interface, true);
+    }
+    out.push_str("</section>\n");
+
+    out.push_str("<section id=\"parameters\">\n<h2>Parameters</h2>\n");
+    if parameters.is_empty() {
+        out.push_str("<p>No parameters.</p>\n");
+    } else {
+        out.push_str(
+            "<p>Fixed parameters can be set before initialization only; tunable ones also \
+             between communication steps.</p>\n",
+        );
+        variable_table(&mut out, vars, &parameters, false);
+    }
+    out.push_str("</section>\n");
+
+    if !locals.is_empty() {
+        out.push_str("<section id=\"locals\">\n<h2>Other variables</h2>\n");
+        variable_table(&mut out, vars, &locals, false);
+        out.push_str("</section>\n");
+    }
+
+    out.push_str("<section id=\"logging\">\n<h2>Log categories</h2>\n<table>\n<thead><tr><th>Category</th><th>Description</th></tr></thead>\n<tbody>\n");
+    for c in LOG_CATEGORIES {
+        let _ = writeln!(out, "<tr><td class=\"name\">{}</td><td>{}</td></tr>", escape(c.name), escape(c.description));
+    }
+    out.push_str("</tbody>\n</table>\n</section>\n");
+
+    let _ = write!(
+        out,
+        "<footer>Generated by {} from the variable table that also produces \
+         <code>modelDescription.xml</code>.</footer>\n</body>\n</html>\n",
+        escape(GENERATION_TOOL)
+    );
+    out
+}

@@ -1,0 +1,57 @@
+//! The list of FMUs this workspace ships, and what packaging needs to know of each.
+
+use fmu_runtime::{Model, ModelInfo, Variable, xml};
+
+/// One FMU to package: everything the archive, its documentation and the checks need.
+///
+/// Later outputs (SSP archives, OSP files) are generated from the same list.
+#[derive(Clone, Copy, Debug)]
+pub struct FmuSpec {
+    /// `modelIdentifier`: the name of the `.fmu`, of the library inside `binaries/` and of
+    /// the checked-in `modelDescription/<ModelIdentifier>.xml`.
+    pub model_identifier: &'static str,
+    /// The Cargo package that builds the shared library (`cargo build -p <package>`).
+    pub package: &'static str,
+    /// The `[lib] name` of that package: Cargo writes `lib<lib_name>.so` on Linux.
+    pub lib_name: &'static str,
+    /// The model's static facts.
+    pub info: ModelInfo,
+    /// The model's variable table.
+    pub variables: fn() -> &'static [Variable],
+    /// `fmu_runtime::xml::model_description::<M>`.
+    pub model_description: fn() -> String,
+    /// `fmu_runtime::xml::guid::<M>`.
+    pub guid: fn() -> String,
+    /// An HTML fragment with the model's equations and conventions, included verbatim in
+    /// `documentation/index.html` (empty: no such section).
+    pub doc_html: &'static str,
+}
+
+impl FmuSpec {
+    /// The spec of model `M`, built by Cargo package `package` whose library is `lib_name`.
+    pub fn of<M: Model>(package: &'static str, lib_name: &'static str, doc_html: &'static str) -> Self {
+        FmuSpec {
+            model_identifier: M::INFO.model_identifier,
+            package,
+            lib_name,
+            info: M::INFO,
+            variables: M::variables,
+            model_description: xml::model_description::<M>,
+            guid: xml::guid::<M>,
+            doc_html,
+        }
+    }
+}
+
+/// The FMUs of this workspace.
+///
+/// TODO(lead): enable the controller entry once `ftceso_smc_controller::Controller`
+/// implements `fmu_runtime::Model`, replace `""` by each crate's `DOC_HTML` fragment if
+/// wanted, then run `cargo run --release -p packaging -- --update-model-descriptions` to
+/// refresh the checked-in copies under `modelDescription/`.
+pub fn fmu_specs() -> Vec<FmuSpec> {
+    vec![
+        FmuSpec::of::<auv_cmg_plant::Plant>("fmu-plant", "auv_cmg_plant", ""),
+        // FmuSpec::of::<ftceso_smc_controller::Controller>("fmu-controller", "ftceso_smc_controller", ""),
+    ]
+}
