@@ -188,6 +188,17 @@ mod tests {
     }
 
     #[test]
+    fn parameter_sets_equal_the_physics_presets() {
+        let start = fmu_runtime::start_values::<Plant>();
+        assert_eq!(params_from(&v::with_set(start.clone(), v::PRESET_B)), Params::preset_b());
+        assert_eq!(params_from(&v::with_set(start.clone(), v::CASE2)), Params::preset_a().case2());
+        for (name, _) in v::PRESET_B.iter().chain(v::CASE2) {
+            let var = VARIABLES.iter().find(|w| w.name == *name).unwrap();
+            assert_eq!(var.causality, fmu_runtime::Causality::Parameter, "{name}");
+        }
+    }
+
+    #[test]
     fn group_offsets_name_contiguous_arrays() {
         let groups: &[(usize, &str, usize)] = &[
             (v::DELTA_DOT_CMD, "delta_dot_cmd", 4),

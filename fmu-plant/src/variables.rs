@@ -231,3 +231,41 @@ pub const NU1_0: usize = at("nu1_0[1]");
 pub const NU2_0: usize = at("nu2_0[1]");
 pub const DELTA_0: usize = at("delta_0[1]");
 pub const H_MAX: usize = at("h_max");
+
+/// A named set of parameter values, applied over the start values.
+pub type ParameterSet = &'static [(&'static str, f64)];
+
+/// MODEL.md 1.1 preset B: the physically consistent reading of Prestero's table (hull
+/// symmetry Y_vv = Z_ww; K_pd that reproduces Prestero's M_rp).
+pub const PRESET_B: ParameterSet =
+    &[("Y_vv", -131.0), ("K_pd", -0.0141), ("K_pp", -0.0013), ("M_qq", -9.40), ("N_rr", -9.40)];
+
+/// The plant settings of the paper's Case 2 (MODEL.md 1.2): sign disturbance 0.1, larger
+/// sinusoidal amplitudes, time-varying inertia.
+pub const CASE2: ParameterSet = &[
+    ("c_sig[1]", 0.1),
+    ("c_sig[2]", 0.1),
+    ("c_sig[3]", 0.1),
+    ("a_d[1]", 1.0),
+    ("a_d[2]", 2.0),
+    ("a_d[3]", 3.0),
+    ("w_d[1]", 0.1),
+    ("w_d[2]", 0.2),
+    ("w_d[3]", 0.3),
+    ("a_I[1]", 0.1),
+    ("a_I[2]", 0.2),
+    ("a_I[3]", 0.3),
+    ("w_I[1]", 0.1),
+    ("w_I[2]", 0.2),
+    ("w_I[3]", 0.3),
+];
+
+/// Start values with a parameter set applied. Panics on a name not in the table (a
+/// programming error caught by the tests).
+pub fn with_set(mut values: Vec<f64>, set: ParameterSet) -> Vec<f64> {
+    for (name, value) in set {
+        let i = VARIABLES.iter().position(|v| v.name == *name).expect("parameter set names a variable");
+        values[i] = *value;
+    }
+    values
+}
