@@ -1,0 +1,32 @@
+"""pytest configuration for the Python tests of the FMUs (tests/python).
+
+Run from the repository root:  python -m pytest tests/python -q
+(add -s to see the measured differences). See tests/python/README.md.
+"""
+
+import sys
+from pathlib import Path
+
+import pytest
+
+_HERE = Path(__file__).resolve().parent
+if str(_HERE) not in sys.path:
+    sys.path.insert(0, str(_HERE))
+
+import fmu_helpers  # noqa: E402
+
+
+def pytest_report_header(config):
+    state = "set: missing FMUs FAIL" if fmu_helpers.fmus_required() else "not set: missing FMUs are skipped"
+    return f"REQUIRE_FMUS {state}"
+
+
+@pytest.fixture(scope="session")
+def plant_fmu():
+    """Path of target/fmu/AuvCmgPlant.fmu (skip / fail per REQUIRE_FMUS if missing)."""
+    return fmu_helpers.require_fmu(fmu_helpers.PLANT_FMU)
+
+
+@pytest.fixture(scope="session")
+def controller_fmu():
+    return fmu_helpers.require_fmu(fmu_helpers.CONTROLLER_FMU)

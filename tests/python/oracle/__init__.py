@@ -1,0 +1,1 @@
+"""Independent numpy test oracles for the project's FMUs (written from MODEL.md only)."""
