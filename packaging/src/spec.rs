@@ -45,13 +45,12 @@ impl FmuSpec {
 
 /// The FMUs of this workspace.
 ///
-/// TODO(lead): enable the controller entry once `ftceso_smc_controller::Controller`
-/// implements `fmu_runtime::Model`, replace `""` by each crate's `DOC_HTML` fragment if
-/// wanted, then run `cargo run --release -p packaging -- --update-model-descriptions` to
-/// refresh the checked-in copies under `modelDescription/`.
+/// After a change to a variable table, run
+/// `cargo run --release -p packaging -- --update-model-descriptions` to refresh the
+/// checked-in copies under `modelDescription/`.
 pub fn fmu_specs() -> Vec<FmuSpec> {
     vec![
         FmuSpec::of::<auv_cmg_plant::Plant>("fmu-plant", "auv_cmg_plant", ""),
-        // FmuSpec::of::<ftceso_smc_controller::Controller>("fmu-controller", "ftceso_smc_controller", ""),
+        FmuSpec::of::<ftceso_smc_controller::Controller>("fmu-controller", "ftceso_smc_controller", ""),
     ]
 }
