@@ -1,0 +1,104 @@
+//! Scalar and quaternion helpers of the control law.
+//!
+//! Every transcendental function comes from `libm` (bit-identical across
+//! platforms); only `sqrt`/`abs` come from `std`, which IEEE 754 already makes
+//! exact.
+
+use nalgebra::{Matrix3, Vector3};
+
+/// Standard sign function with `sgn(0) = 0` (unlike `f64::signum`, which gives
+/// `signum(0.0) = 1.0`). NaN maps to 0.
+#[inline]
+pub fn sgn(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// `sig^a(x) = sign(x) |x|^a`. Defined as 0 at `x = 0` for every exponent, so
+/// `0^a` with `a <= 0` never yields Inf/NaN.
+#[inline]
+pub fn sig(x: f64, a: f64) -> f64 {
+    if x == 0.0 { 0.0 } else { sgn(x) * libm::pow(x.abs(), a) }
+}
+
+/// The observer's bounded switching function (23) with the signs MODEL.md fixes
+/// (`l1, l2 > 0`):
+/// `sgmf(x) = 2 (1/(1 + exp(-l1 x)) - 1/2)` for `|x| <= l2`, `sign(x)` otherwise.
+///
+/// Uses the identity `2 (1/(1 + e^{-z}) - 1/2) = tanh(z/2)`, which is the same
+/// function without the cancellation of `1/(1+e^{-z}) - 1/2` near 0.
+#[inline]
+pub fn sgmf(x: f64, l1: f64, l2: f64) -> f64 {
+    if x.abs() <= l2 { libm::tanh(0.5 * l1 * x) } else { sgn(x) }
+}
+
+#[inline]
+pub(crate) fn v3(a: &[f64; 3]) -> Vector3<f64> {
+    Vector3::new(a[0], a[1], a[2])
+}
+
+#[inline]
+pub(crate) fn arr3(v: &Vector3<f64>) -> [f64; 3] {
+    [v[0], v[1], v[2]]
+}
+
+/// Elementwise map of a 3-vector.
+#[inline]
+pub(crate) fn map3(v: &Vector3<f64>, f: impl Fn(f64) -> f64) -> Vector3<f64> {
+    Vector3::new(f(v[0]), f(v[1]), f(v[2]))
+}
+
+#[inline]
+pub(crate) fn all_finite<const N: usize>(a: &[f64; N]) -> bool {
+    a.iter().all(|x| x.is_finite())
+}
+
+/// Hamilton product `p (x) q`, quaternions scalar LAST: `[x, y, z, w]`.
+pub fn quat_mul(p: &[f64; 4], q: &[f64; 4]) -> [f64; 4] {
+    let (pv, ps) = (Vector3::new(p[0], p[1], p[2]), p[3]);
+    let (qv, qs) = (Vector3::new(q[0], q[1], q[2]), q[3]);
+    let v = qv * ps + pv * qs + pv.cross(&qv);
+    [v[0], v[1], v[2], ps * qs - pv.dot(&qv)]
+}
+
+/// Conjugate `q* = [-xi, eta]`.
+#[inline]
+pub fn quat_conj(q: &[f64; 4]) -> [f64; 4] {
+    [-q[0], -q[1], -q[2], q[3]]
+}
+
+/// `q / ||q||`, or `fallback` when `||q||` is not a positive finite number
+/// larger than 1e-12 (a zero or garbage quaternion carries no attitude).
+pub fn quat_normalize_or(q: &[f64; 4], fallback: [f64; 4]) -> [f64; 4] {
+    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    if n.is_finite() && n > 1e-12 { [q[0] / n, q[1] / n, q[2] / n, q[3] / n] } else { fallback }
+}
+
+/// Rotation matrix E(q) of (7) (body -> earth for the vehicle attitude; for
+/// `q_e = q_d* (x) q` it maps body to desired frame).
+pub fn rotation_matrix(q: &[f64; 4]) -> Matrix3<f64> {
+    let (x, y, z, w) = (q[0], q[1], q[2], q[3]);
+    Matrix3::new(
+        1.0 - 2.0 * (y * y + z * z),
+        2.0 * (x * y - z * w),
+        2.0 * (x * z + y * w),
+        2.0 * (x * y + z * w),
+        1.0 - 2.0 * (x * x + z * z),
+        2.0 * (y * z - x * w),
+        2.0 * (x * z - y * w),
+        2.0 * (y * z + x * w),
+        1.0 - 2.0 * (x * x + y * y),
+    )
+}
+
+/// Quaternion kinematics (4)/(16)/(17): `q' = 1/2 q (x) [w, 0]`, i.e.
+/// `xi' = 1/2 (eta I + xi^x) w`, `eta' = -1/2 xi^T w` (body-frame rate `w`).
+pub fn quat_rate(q: &[f64; 4], w: &[f64; 3]) -> [f64; 4] {
+    let d = quat_mul(q, &[w[0], w[1], w[2], 0.0]);
+    [0.5 * d[0], 0.5 * d[1], 0.5 * d[2], 0.5 * d[3]]
+}

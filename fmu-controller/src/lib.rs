@@ -1,0 +1,16 @@
+//! `FtcesoSmcController`: the finite-time extended-state-observer (FTCESO) sliding-mode
+//! attitude controller with anti-windup and the constrained steering law for a pyramid
+//! cluster of four single-gimbal CMGs, as an FMI 2.0 Co-Simulation FMU.
+//!
+//! - [`law`]: the control law of MODEL.md section 2, free of FMI.
+//! - [`variables`]: the variable table, the one source of truth of the model description.
+//! - [`Controller`]: the glue that makes it an [`fmu_runtime::Model`]; the C ABI is
+//!   exported by [`fmu_runtime::export_fmi2!`].
+
+pub mod law;
+pub mod model;
+pub mod variables;
+
+pub use model::Controller;
+
+fmu_runtime::export_fmi2!(Controller);

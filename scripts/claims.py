@@ -1,0 +1,163 @@
+#!/usr/bin/env python3
+"""Generates the claims table (docs/CLAIMS.md) from closed-loop runs of both cases through
+the packaged FMUs in fmpy: per case the measured figures, the paper's claim (MODEL.md
+1.2) beside each, and whether it reproduces.
+
+Usage: claims.py [--out docs/CLAIMS.md] [--stop T]
+"""
+
+import argparse
+import json
+import os
+import sys
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+
+from closed_loop import FMU_DIR, run_closed_loop  # noqa: E402
+
+SETTLE = 0.01  # ||xi_e|| threshold of the issue
+
+
+def vec(res, prefix, n):
+    return np.stack([res[f"{prefix}[{i + 1}]"] for i in range(n)], axis=1)
+
+
+def metrics(res, tau_max=100.0):
+    """The figures of the claims table, from a recorded run."""
+    t = res["time"]
+    xi_e = vec(res, "ctrl.q_e", 3)
+    nxi = np.linalg.norm(xi_e, axis=1)
+    above = np.nonzero(nxi >= SETTLE)[0]
+    if len(above) == 0:
+        settle = 0.0
+    elif above[-1] == len(t) - 1:
+        settle = float("inf")  # never settles within the run
+    else:
+        settle = float(t[above[-1] + 1])
+    last20 = t >= t[-1] - 20.0
+    tau_d = vec(res, "ctrl.tau_d", 3)
+    tau_sat = vec(res, "ctrl.tau_sat", 3)
+    tau_cmg = vec(res, "plant.tau_cmg", 3)
+    max_tau = np.max(np.abs(tau_d), axis=0)
+    sat_axes = [bool(m >= tau_max) for m in max_tau]
+    # Time of the first saturation per axis (the paper says "early on" for yaw in Case 1).
+    first_sat = []
+    for k in range(3):
+        idx = np.nonzero(np.abs(tau_d[:, k]) >= tau_max)[0]
+        first_sat.append(float(t[idx[0]]) if len(idx) else None)
+    err = np.linalg.norm(tau_sat - tau_cmg, axis=1)
+    eta1 = vec(res, "plant.eta1", 3)
+    h = vec(res, "plant.h_cmg", 3)
+    return {
+        "run_length": float(t[-1]),
+        "settle_time": settle,
+        "max_xi_e_last20": float(np.max(nxi[last20])),
+        "final_xi_e": float(nxi[-1]),
+        "max_abs_tau_d": [float(x) for x in max_tau],
+        "saturates": sat_axes,
+        "first_saturation": first_sat,
+        "min_det_C_theta": float(np.min(np.abs(res["ctrl.sing_measure"]))),
+        "singular_flagged_fraction": float(np.mean(res["ctrl.singular"])) if "ctrl.singular" in res.dtype.names else None,
+        "final_torque_error": float(err[-1]),
+        "max_torque_error_last20": float(np.max(err[last20])),
+        "displacement": float(np.linalg.norm(eta1[-1] - eta1[0])),
+        "max_abs_h": [float(x) for x in np.max(np.abs(h), axis=0)],
+        "all_finite": bool(all(np.all(np.isfinite(res[n])) for n in res.dtype.names)),
+    }
+
+
+def spiral(res):
+    """A crude spiral test for Case 2's path: the horizontal heading of the path turns
+    monotonically through more than one full turn while the depth changes steadily."""
+    eta1 = vec(res, "plant.eta1", 3)
+    d = np.diff(eta1[:, :2], axis=0)
+    keep = np.linalg.norm(d, axis=1) > 1e-9
+    ang = np.unwrap(np.arctan2(d[keep, 1], d[keep, 0]))
+    turns = (ang[-1] - ang[0]) / (2 * np.pi) if len(ang) > 1 else 0.0
+    dz = eta1[-1, 2] - eta1[0, 2]
+    return float(turns), float(dz)
+
+
+def fmt(x, nd=3):
+    if x is None:
+        return "-"
+    if isinstance(x, bool):
+        return "yes" if x else "no"
+    if isinstance(x, float) and np.isinf(x):
+        return "never"
+    if isinstance(x, float):
+        return f"{x:.{nd}g}"
+    return str(x)
+
+
+def table(case, m, extra):
+    yes = lambda b: "**reproduces**" if b else "**does not reproduce**"  # noqa: E731
+    rows = []
+    rows.append((
+        f"time for ||xi_e|| < {SETTLE}",
+        fmt(m["settle_time"]) + " s",
+        "precise tracking after a short transient",
+        yes(np.isfinite(m["settle_time"]) and m["settle_time"] < 0.5 * m["run_length"]),
+    ))
+    rows.append(("max ||xi_e|| over the last 20 s", fmt(m["max_xi_e_last20"]), "stays small (precise tracking)", yes(m["max_xi_e_last20"] < SETTLE)))
+    sat = ", ".join(f"{fmt(v)}{' (sat.)' if s else ''}" for v, s in zip(m["max_abs_tau_d"], m["saturates"]))
+    if case == 1:
+        t_yaw = m["first_saturation"][2]
+        claim_ok = m["saturates"][2] and t_yaw is not None and t_yaw < 10.0
+        rows.append(("max |tau_d| per axis (N m)", sat, "yaw saturates at 100 N m early on", yes(claim_ok)))
+    else:
+        rows.append(("max |tau_d| per axis (N m)", sat, "nothing saturates", yes(not any(m["saturates"]))))
+    rows.append(("min |det(C Theta)|", fmt(m["min_det_C_theta"]), "kept away from singularity (Figs. 11, 21)", yes(m["min_det_C_theta"] > 0.1)))
+    if case == 2:
+        rows.append(("final ||tau_sat - tau_cmg|| (N m)", fmt(m["final_torque_error"]), "torque transformation error goes to zero", yes(m["final_torque_error"] < 0.01 * 100)))
+        turns, dz = extra
+        rows.append(("path: heading turns / depth change", f"{turns:.2f} turns, {dz:.2f} m", "the path is a spiral", yes(abs(turns) >= 1.0 and abs(dz) > 0.5)))
+    else:
+        rows.append(("final ||tau_sat - tau_cmg|| (N m)", fmt(m["final_torque_error"]), "(not claimed for Case 1)", "-"))
+    rows.append(("displacement ||eta1(T) - eta1(0)|| (m)", fmt(m["displacement"]), "(not claimed)", "-"))
+    rows.append(("max |H| per axis (N m s)", ", ".join(fmt(v) for v in m["max_abs_h"]), "(the paper does not discuss momentum)", "-"))
+    out = [f"### Case {case} (run length {fmt(m['run_length'])} s)", "", "| figure | measured | the paper's claim | verdict |", "|---|---|---|---|"]
+    out += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows]
+    return "\n".join(out)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", default=os.path.join(ROOT, "docs", "CLAIMS.md"))
+    ap.add_argument("--json", default=os.path.join(ROOT, "docs", "claims.json"))
+    ap.add_argument("--stop", type=float, default=None)
+    args = ap.parse_args()
+    sections = []
+    all_m = {}
+    for case in (1, 2):
+        with open(os.path.join(FMU_DIR, "cases", f"Case{case}.json")) as f:
+            spec = json.load(f)
+        stop = args.stop or spec["stop_time"]
+        step = spec["step_size"]
+        res = run_closed_loop(spec, stop, step, record_every=max(1, int(round(0.01 / step))))
+        m = metrics(res)
+        extra = spiral(res) if case == 2 else None
+        m["spiral"] = extra
+        all_m[f"Case{case}"] = {"stop_time": stop, "step_size": step, **m}
+        sections.append(table(case, m, extra))
+        print(f"Case {case}: {json.dumps(m)}")
+    head = [
+        "# The paper's claims, measured",
+        "",
+        "Generated by `scripts/claims.py` from closed-loop runs of the packaged FMUs in fmpy",
+        "(Gauss-Seidel master, `scripts/closed_loop.py`) with the documented defaults",
+        "(`docs/GAINS.md`). Do not edit by hand: rerun `.venv/bin/python scripts/claims.py`.",
+        "",
+    ]
+    with open(args.out, "w") as f:
+        f.write("\n".join(head + sections) + "\n")
+    with open(args.json, "w") as f:
+        json.dump(all_m, f, indent=2)
+    print(f"wrote {os.path.relpath(args.out, ROOT)} and {os.path.relpath(args.json, ROOT)}")
+
+
+if __name__ == "__main__":
+    main()
