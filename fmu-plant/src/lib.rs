@@ -14,3 +14,6 @@ pub mod variables;
 pub use model::Plant;
 
 fmu_runtime::export_fmi2!(Plant);
+
+/// HTML fragment for `documentation/index.html`: equations, conventions, known limits.
+pub const DOC_HTML: &str = include_str!("../doc.html");
