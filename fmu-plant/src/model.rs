@@ -118,8 +118,8 @@ impl Model for Plant {
         copyright: "auv-cmg-fmu developers",
         license: "MIT OR Apache-2.0",
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 60.0, tolerance: 1e-6, step_size: 0.01 },
-        can_get_and_set_fmu_state: false,
-        can_serialize_fmu_state: false,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
     };
 
     fn variables() -> &'static [Variable] {

@@ -9,6 +9,14 @@
 //!   most double frees) and every array/string pointer before touching it;
 //! - converts C values to Rust values and delegates to [`Instance`].
 //!
+//! An `fmi2FMUstate` points to a boxed [`FmuState`] behind a `#[repr(C)]` header with its
+//! own magic number and the GUID of the model that saved it; both are checked (without
+//! reading anything that depends on the model type) before the state is used, so a NULL,
+//! freed, foreign or other-model state is refused with a message instead of being
+//! dereferenced. A state is independent of the instance that saved it: it stays valid
+//! after `fmi2Reset`, may be restored into any instance of the same FMU, and is released
+//! only by `fmi2FreeFMUstate` (not by `fmi2FreeInstance`: free the states first).
+//!
 //! Types are declared to match the standard headers as `bindgen` renders them (the
 //! `fmi-sys` crate); a test in each model crate checks every exported function against
 //! `fmi-sys`'s `fmi2…TYPE` aliases at compile time.
@@ -20,7 +28,7 @@ use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use crate::Model;
-use crate::instance::{Func, Instance, Status, StatusKind, panic_message};
+use crate::instance::{FmuState, Func, Instance, Status, StatusKind, panic_message};
 use crate::logging::{Logger, NullLogger, escape_percent};
 use crate::vars::Category;
 
@@ -115,6 +123,47 @@ const FREED: u64 = 0xDEAD_0000_DEAD_0000;
 struct Handle<M: Model> {
     magic: u64,
     inst: Instance<M>,
+}
+
+const STATE_MAGIC: u64 = 0x4155_5643_4d47_5354; // "AUVCMGST"
+const STATE_FREED: u64 = 0xDEAD_5354_DEAD_5354;
+/// Length of this project's GUIDs, `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
+const GUID_LEN: usize = 38;
+
+/// The model-independent start of every boxed state: readable whatever the model type of
+/// the state, so that it can be checked before the rest is trusted.
+#[repr(C)]
+struct StateHeader {
+    magic: u64,
+    guid: [u8; GUID_LEN],
+}
+
+/// What `fmi2FMUstate` points to.
+#[repr(C)]
+struct StateBox<M: Model> {
+    header: StateHeader,
+    state: FmuState<M>,
+}
+
+// The instance and the boxed state may move between threads (non-concurrent use is what
+// the standard allows), so both must be Send; this fails to compile otherwise.
+const _: () = {
+    const fn assert_send<T: Send>() {}
+    #[allow(dead_code)]
+    const fn check<M: Model>() {
+        assert_send::<Instance<M>>();
+        assert_send::<StateBox<M>>();
+        assert_send::<Handle<M>>();
+    }
+};
+
+/// The GUID as the fixed-size field of [`StateHeader`] (NUL-padded if ever shorter).
+fn guid_field(guid: &str) -> [u8; GUID_LEN] {
+    let mut a = [0u8; GUID_LEN];
+    let b = guid.as_bytes();
+    let n = b.len().min(GUID_LEN);
+    a[..n].copy_from_slice(&b[..n]);
+    a
 }
 
 fn st(s: Status) -> fmi2Status {
@@ -534,6 +583,298 @@ pub unsafe fn get_other_status<M: Model>(c: fmi2Component, f: Func, kind: fmi2St
     unsafe { with_instance::<M>(c, f, |inst| inst.get_other_status(f, StatusKind::from_raw(kind as i32))) }
 }
 
+// ---- FMU state ---------------------------------------------------------------------------
+
+/// Checks an `fmi2FMUstate` and returns the state it points to.
+///
+/// # Safety
+/// `s` is NULL or a pointer returned by `fmi2GetFMUstate` / `fmi2DeSerializeFMUstate` of
+/// a library built with this runtime and not yet freed; the checks catch NULL and most
+/// violations (freed states while the memory is not reused, component handles, states of
+/// another model) but cannot make an arbitrary pointer safe to read.
+unsafe fn state_mut<'a, M: Model>(
+    inst: &mut Instance<M>,
+    f: Func,
+    arg: &str,
+    s: fmi2FMUstate,
+) -> Result<&'a mut FmuState<M>, Status> {
+    if s.is_null() {
+        return Err(inst.refuse(
+            f,
+            &format!(
+                "argument {arg} is NULL (expected a state returned by fmi2GetFMUstate or fmi2DeSerializeFMUstate)"
+            ),
+        ));
+    }
+    if (s as usize) % align_of::<StateBox<M>>() != 0 {
+        return Err(inst.refuse(
+            f,
+            &format!("argument {arg} = {s:p} is not aligned like an FMU state of this FMU: not a state it returned"),
+        ));
+    }
+    // SAFETY: non-NULL and aligned; by the caller's contract it points to a boxed state of
+    // some model of this runtime, whose first field is a StateHeader (repr(C)).
+    let header = unsafe { &*s.cast::<StateHeader>() };
+    match header.magic {
+        STATE_MAGIC => {}
+        STATE_FREED => {
+            return Err(inst.refuse(f, &format!("argument {arg} = {s:p} was already freed by fmi2FreeFMUstate")));
+        }
+        MAGIC => {
+            return Err(inst.refuse(f, &format!("argument {arg} = {s:p} is an fmi2Component, not an fmi2FMUstate")));
+        }
+        other => {
+            return Err(inst.refuse(
+                f,
+                &format!(
+                    "argument {arg} = {s:p} is not an FMU state of this FMU (magic 0x{other:016x}, expected 0x{STATE_MAGIC:016x})"
+                ),
+            ));
+        }
+    }
+    if header.guid != guid_field(inst.guid()) {
+        let theirs = String::from_utf8_lossy(&header.guid).into_owned();
+        let msg = format!(
+            "argument {arg} = {s:p} is a state of another FMU (GUID {theirs}); this is {} with GUID {}",
+            M::INFO.model_identifier,
+            inst.guid()
+        );
+        return Err(inst.refuse(f, &msg));
+    }
+    // SAFETY: the header says this is a live StateBox of the model with this GUID, i.e. of
+    // `M` (the GUID is a hash of the model description, and the type is one per library).
+    Ok(unsafe { &mut (*s.cast::<StateBox<M>>()).state })
+}
+
+fn boxed_state<M: Model>(inst: &Instance<M>, state: FmuState<M>) -> fmi2FMUstate {
+    let header = StateHeader { magic: STATE_MAGIC, guid: guid_field(inst.guid()) };
+    Box::into_raw(Box::new(StateBox { header, state })).cast::<c_void>()
+}
+
+/// `fmi2GetFMUstate`: `*FMUstate == NULL` allocates a new state; otherwise `*FMUstate`
+/// must be a state of this FMU, which is overwritten in place.
+///
+/// # Safety
+/// `c` as in [`with_instance`]; `s` is NULL or points to a writable `fmi2FMUstate` that is
+/// NULL or a live state (see [`state_mut`]).
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+    const F: Func = Func::GetFmuState;
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            if let Err(st) = inst.state_guard(F) {
+                return st;
+            }
+            let Some(slot) = s.as_mut() else {
+                return inst.refuse(
+                    F,
+                    "argument FMUstate (an fmi2FMUstate*) is NULL (expected the address of a variable holding NULL, for a new state, or a state to overwrite)",
+                );
+            };
+            if slot.is_null() {
+                match inst.get_fmu_state() {
+                    Ok(state) => {
+                        *slot = boxed_state(inst, state);
+                        Status::Ok
+                    }
+                    Err(st) => st,
+                }
+            } else {
+                match state_mut::<M>(inst, F, "*FMUstate", *slot) {
+                    Ok(state) => inst.get_fmu_state_into(state),
+                    Err(st) => st,
+                }
+            }
+        })
+    }
+}
+
+/// `fmi2SetFMUstate`.
+///
+/// # Safety
+/// `c` as in [`with_instance`]; `s` as in [`state_mut`].
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+    const F: Func = Func::SetFmuState;
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            if let Err(st) = inst.state_guard(F) {
+                return st;
+            }
+            match state_mut::<M>(inst, F, "FMUstate", s) {
+                Ok(state) => inst.set_fmu_state(state),
+                Err(st) => st,
+            }
+        })
+    }
+}
+
+/// `fmi2FreeFMUstate`: frees `*FMUstate` and sets it to NULL; `*FMUstate == NULL` is a
+/// no-op.
+///
+/// # Safety
+/// `c` as in [`with_instance`]; `s` is NULL or points to a writable `fmi2FMUstate` that is
+/// NULL or a live state (see [`state_mut`]), invalid afterwards.
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+    const F: Func = Func::FreeFmuState;
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            if let Err(st) = inst.state_guard(F) {
+                return st;
+            }
+            let Some(slot) = s.as_mut() else {
+                return inst.refuse(
+                    F,
+                    "argument FMUstate (an fmi2FMUstate*) is NULL (expected the address of the variable holding the state to free)",
+                );
+            };
+            if slot.is_null() {
+                return Status::Ok;
+            }
+            if let Err(st) = state_mut::<M>(inst, F, "*FMUstate", *slot) {
+                return st;
+            }
+            let st = inst.free_fmu_state();
+            if st == Status::Ok {
+                let b = slot.cast::<StateBox<M>>();
+                // The magic is overwritten first so that a second free of the same pointer
+                // is refused as long as the allocator has not reused the memory.
+                (*b).header.magic = STATE_FREED;
+                drop(Box::from_raw(b));
+                *slot = std::ptr::null_mut();
+            }
+            st
+        })
+    }
+}
+
+/// `fmi2SerializedFMUstateSize`.
+///
+/// # Safety
+/// `c` as in [`with_instance`]; `s` as in [`state_mut`]; `size` NULL or writable.
+pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    const F: Func = Func::SerializedFmuStateSize;
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            if let Err(st) = inst.state_guard(F) {
+                return st;
+            }
+            let Some(out) = size.as_mut() else { return null_arg(inst, F, "size", 1) };
+            let state = match state_mut::<M>(inst, F, "FMUstate", s) {
+                Ok(state) => state,
+                Err(st) => return st,
+            };
+            match inst.serialized_fmu_state_size(state) {
+                Ok(n) => {
+                    *out = n;
+                    Status::Ok
+                }
+                Err(st) => st,
+            }
+        })
+    }
+}
+
+/// `fmi2SerializeFMUstate`.
+///
+/// # Safety
+/// `c` as in [`with_instance`]; `s` as in [`state_mut`]; `buffer` NULL or `size` writable
+/// bytes.
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    s: fmi2FMUstate,
+    buffer: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    const F: Func = Func::SerializeFmuState;
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            if let Err(st) = inst.state_guard(F) {
+                return st;
+            }
+            let state = match state_mut::<M>(inst, F, "FMUstate", s) {
+                Ok(state) => state,
+                Err(st) => return st,
+            };
+            let Ok(out) = slice_mut(buffer.cast::<u8>(), size) else {
+                return null_arg(inst, F, "serializedState", size);
+            };
+            inst.serialize_fmu_state(state, out)
+        })
+    }
+}
+
+/// `fmi2DeSerializeFMUstate`: a new state in `*FMUstate` if it is NULL on entry; otherwise
+/// `*FMUstate` must be a state of this FMU, which is overwritten in place (the rule of
+/// `fmi2GetFMUstate`), and only once the bytes have been validated.
+///
+/// # Safety
+/// `c` as in [`with_instance`]; `buffer` NULL or `size` readable bytes; `s` as in
+/// [`get_fmu_state`].
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    buffer: *const fmi2Byte,
+    size: usize,
+    s: *mut fmi2FMUstate,
+) -> fmi2Status {
+    const F: Func = Func::DeSerializeFmuState;
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            if let Err(st) = inst.state_guard(F) {
+                return st;
+            }
+            let Ok(bytes) = slice(buffer.cast::<u8>(), size) else {
+                return null_arg(inst, F, "serializedState", size);
+            };
+            let Some(slot) = s.as_mut() else {
+                return inst.refuse(
+                    F,
+                    "argument FMUstate (an fmi2FMUstate*) is NULL (expected the address of a variable to receive the state)",
+                );
+            };
+            let target = if slot.is_null() {
+                None
+            } else {
+                match state_mut::<M>(inst, F, "*FMUstate", *slot) {
+                    Ok(state) => Some(state),
+                    Err(st) => return st,
+                }
+            };
+            match inst.deserialize_fmu_state(bytes) {
+                Ok(state) => {
+                    match target {
+                        Some(old) => *old = state,
+                        None => *slot = boxed_state(inst, state),
+                    }
+                    Status::Ok
+                }
+                Err(st) => st,
+            }
+        })
+    }
+}
+
+/// An `fmi2Component` around an instance built in Rust, for tests that drive the C layer
+/// with a recording logger.
+#[cfg(test)]
+pub(crate) fn component_of<M: Model>(inst: Instance<M>) -> fmi2Component {
+    Box::into_raw(Box::new(Handle { magic: MAGIC, inst })).cast::<c_void>()
+}
+
+/// The instance behind a component made by [`component_of`], for tests.
+///
+/// # Safety
+/// `c` is a live component of model `M`.
+#[cfg(test)]
+pub(crate) unsafe fn instance_of<'a, M: Model>(c: fmi2Component) -> &'a mut Instance<M> {
+    // SAFETY: by the contract.
+    unsafe { &mut (*c.cast::<Handle<M>>()).inst }
+}
+
 /// A function for a capability this FMU declares false: logs why and returns fmi2Error.
 ///
 /// # Safety
@@ -719,48 +1060,48 @@ macro_rules! export_fmi2 {
                 unsafe { set_string::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, _s: *mut fmi2FMUstate) -> fmi2Status {
-                // SAFETY: the host's pointer, checked inside.
-                unsafe { unsupported::<M>(c, Func::GetFmuState, "canGetAndSetFMUstate is false") }
+            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { get_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, _s: fmi2FMUstate) -> fmi2Status {
-                // SAFETY: the host's pointer, checked inside.
-                unsafe { unsupported::<M>(c, Func::SetFmuState, "canGetAndSetFMUstate is false") }
+            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { set_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, _s: *mut fmi2FMUstate) -> fmi2Status {
-                // SAFETY: the host's pointer, checked inside.
-                unsafe { unsupported::<M>(c, Func::FreeFmuState, "canGetAndSetFMUstate is false") }
+            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { free_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
                 c: fmi2Component,
-                _s: fmi2FMUstate,
-                _n: *mut usize,
+                s: fmi2FMUstate,
+                n: *mut usize,
             ) -> fmi2Status {
-                // SAFETY: the host's pointer, checked inside.
-                unsafe { unsupported::<M>(c, Func::SerializedFmuStateSize, "canSerializeFMUstate is false") }
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { serialized_fmu_state_size::<M>(c, s, n) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(
                 c: fmi2Component,
-                _s: fmi2FMUstate,
-                _b: *mut fmi2Byte,
-                _n: usize,
+                s: fmi2FMUstate,
+                b: *mut fmi2Byte,
+                n: usize,
             ) -> fmi2Status {
-                // SAFETY: the host's pointer, checked inside.
-                unsafe { unsupported::<M>(c, Func::SerializeFmuState, "canSerializeFMUstate is false") }
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { serialize_fmu_state::<M>(c, s, b, n) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 c: fmi2Component,
-                _b: *const fmi2Byte,
-                _n: usize,
-                _s: *mut fmi2FMUstate,
+                b: *const fmi2Byte,
+                n: usize,
+                s: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                // SAFETY: the host's pointer, checked inside.
-                unsafe { unsupported::<M>(c, Func::DeSerializeFmuState, "canSerializeFMUstate is false") }
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { deserialize_fmu_state::<M>(c, b, n, s) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(

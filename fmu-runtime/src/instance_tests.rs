@@ -34,8 +34,8 @@ impl Model for Toy {
         copyright: "",
         license: "",
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 0.1 },
-        can_get_and_set_fmu_state: false,
-        can_serialize_fmu_state: false,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
     };
     fn variables() -> &'static [Variable] {
         &VARS
@@ -106,6 +106,19 @@ fn in_mode(mode: Mode) -> (Instance<Toy>, Log) {
     (i, log)
 }
 
+/// A state saved in StepComplete by another instance, and its serialized bytes.
+fn saved() -> (FmuState<Toy>, Vec<u8>) {
+    let (mut i, _) = in_mode(Mode::StepComplete);
+    let s = i.get_fmu_state().unwrap();
+    let mut bytes = vec![0; i.serialized_fmu_state_size(&s).unwrap()];
+    assert_eq!(i.serialize_fmu_state(&s, &mut bytes), Status::Ok);
+    (s, bytes)
+}
+
+fn ok_of<T>(r: Result<T, Status>) -> Status {
+    r.map_or_else(|s| s, |_| Status::Ok)
+}
+
 /// Every function with a direct method, called in every state: refused exactly where the
 /// table says so, with a message naming the function and the state.
 #[test]
@@ -124,6 +137,12 @@ fn allowed_states_table_is_enforced() {
             i.do_step(t, 0.1)
         }),
         (Func::SetDebugLogging, |i| i.set_debug_logging(false, &[])),
+        (Func::GetFmuState, |i| ok_of(i.get_fmu_state())),
+        (Func::SetFmuState, |i| i.set_fmu_state(&saved().0)),
+        (Func::FreeFmuState, |i| i.free_fmu_state()),
+        (Func::SerializedFmuStateSize, |i| ok_of(i.serialized_fmu_state_size(&saved().0))),
+        (Func::SerializeFmuState, |i| i.serialize_fmu_state(&saved().0, &mut [0; 1024])),
+        (Func::DeSerializeFmuState, |i| ok_of(i.deserialize_fmu_state(&saved().1))),
     ];
     for &mode in &Mode::ALL {
         for (f, call) in calls {

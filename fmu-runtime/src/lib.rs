@@ -20,7 +20,7 @@ pub mod uri;
 pub mod vars;
 pub mod xml;
 
-pub use instance::{Instance, Mode, Status};
+pub use instance::{Instance, Mode, Status, state};
 pub use logging::Logger;
 pub use vars::*;
 
@@ -52,7 +52,9 @@ pub trait Model: Sized + Send + Clone + 'static {
     fn do_step(&mut self, values: &[f64], t: f64, h: f64) -> Result<(), String>;
     /// Writes the outputs for time `t` into `values`.
     fn outputs(&self, values: &mut [f64], t: f64);
-    /// The states as numbers.
+    /// The states as numbers. They must hold everything about the model that changes over
+    /// time: a restored or deserialized FMU state rebuilds the model with `new` and then
+    /// `set_states`.
     fn states(&self) -> &[f64];
     /// Replaces the states (same length as [`Model::states`]).
     fn set_states(&mut self, states: &[f64]);
