@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FtcesoSmcController" guid="{25039cb0-1f8b-dd9f-dd57-4932fed13e23}" description="Finite-time extended-state-observer sliding-mode attitude controller with anti-windup and constrained steering for a pyramid cluster of four single-gimbal CMGs" author="auv-cmg-fmu developers" version="0.1.0" copyright="auv-cmg-fmu developers" license="MIT OR Apache-2.0" generationTool="auv-cmg-fmu 0.1.0 (fmu-runtime)" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FtcesoSmcController" guid="{c162cabe-e32c-3263-92fe-985d663310c3}" description="Finite-time extended-state-observer sliding-mode attitude controller with anti-windup and constrained steering for a pyramid cluster of four single-gimbal CMGs" author="auv-cmg-fmu developers" version="0.1.0" copyright="auv-cmg-fmu developers" license="MIT OR Apache-2.0" generationTool="auv-cmg-fmu 0.1.0 (fmu-runtime)" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FtcesoSmcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -228,7 +228,7 @@
       <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="K1[1]" valueReference="60" description="Sliding-surface gain K1 = diag(K1), x" causality="parameter" variability="tunable" initial="exact">
-      <Real start="1.0"/>
+      <Real start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="K1[2]" valueReference="61" description="Sliding-surface gain K1 = diag(K1), y" causality="parameter" variability="tunable" initial="exact">
       <Real start="1.0"/>
@@ -237,10 +237,10 @@
       <Real start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="k1" valueReference="63" description="Reaching-law gain on S (26); the proof needs k1 &gt; 1/2" causality="parameter" variability="tunable" initial="exact">
-      <Real start="2.0"/>
+      <Real start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="k2" valueReference="64" description="Reaching-law gain on sign(S) while sf = 0 (26); the proof needs k2 &gt;= G_M" causality="parameter" variability="tunable" initial="exact">
-      <Real start="10.0"/>
+      <Real start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="k3" valueReference="65" description="Reaching-law gain on sig^c(S) (26)" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.5"/>
@@ -249,16 +249,16 @@
       <Real start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="g1" valueReference="67" description="FTCESO gain gamma1 (22), &gt; 1" causality="parameter" variability="tunable" initial="exact">
-      <Real start="5.0"/>
+      <Real start="60.0"/>
     </ScalarVariable>
     <ScalarVariable name="g2" valueReference="68" description="FTCESO gain gamma2 (22), &gt; 1" causality="parameter" variability="tunable" initial="exact">
-      <Real start="1.5"/>
+      <Real start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="g3" valueReference="69" description="FTCESO gain gamma3 (22), &gt; 1" causality="parameter" variability="tunable" initial="exact">
-      <Real start="10.0"/>
+      <Real start="300.0"/>
     </ScalarVariable>
     <ScalarVariable name="g4" valueReference="70" description="FTCESO gain gamma4 (22), &gt; 1" causality="parameter" variability="tunable" initial="exact">
-      <Real start="1.5"/>
+      <Real start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="a1" valueReference="71" description="FTCESO exponent alpha1 in (0.5, 1); alpha2 = 2 a1 - 1, beta1 = 1/a1, beta2 = 2 beta1 - 1" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.5" max="1.0" start="0.7"/>
@@ -288,7 +288,7 @@
       <Real min="1e-12" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="G_M" valueReference="80" description="Switch threshold G_M on ||G_hat|| (28)" causality="parameter" variability="tunable" initial="exact">
-      <Real start="8.0"/>
+      <Real start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="lambda" valueReference="81" description="Null-motion gain lambda (31)" causality="parameter" variability="tunable" initial="exact">
       <Real start="2.0"/>
@@ -297,7 +297,7 @@
       <Real unit="N.m" min="0.0" start="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="J0" valueReference="83" description="Angular momentum of each gyro, must equal the plant's J0" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s" min="1e-9" start="100.0"/>
+      <Real unit="N.m.s" min="1e-9" start="300.0"/>
     </ScalarVariable>
     <ScalarVariable name="beta" valueReference="84" description="Pyramid skew angle, acos(1/sqrt 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.9553166181245092"/>

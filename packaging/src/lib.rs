@@ -4,7 +4,9 @@
 //! checks that they export only the FMI 2.0 functions, and writes one deterministic
 //! archive per [`FmuSpec`] to `target/fmu/<ModelIdentifier>.fmu` holding
 //! `modelDescription.xml`, `binaries/<platform>/<ModelIdentifier>.<ext>` and
-//! `documentation/index.html`.
+//! `documentation/index.html`. It then writes the system files of the paper's two cases
+//! ([`cases::CASES`]) beside them: `cases/<Case>.json`, `parameters/*.ssv|json`,
+//! `<Case>.ssp` and `<Case>/OspSystemStructure.xml` (see [`systems`] and `docs/SYSTEMS.md`).
 //!
 //! `cargo run --release -p packaging -- --update-model-descriptions` also rewrites the
 //! checked-in copies `modelDescription/<ModelIdentifier>.xml`, which a test compares with
@@ -12,12 +14,18 @@
 
 pub mod archive;
 pub mod cargo;
+pub mod cases;
 pub mod docs;
+pub mod params;
 pub mod spec;
 pub mod symbols;
+pub mod systems;
+pub mod xmlw;
 
 pub use cargo::Workspace;
+pub use cases::{CASES, CaseSpec};
 pub use spec::{FmuSpec, fmu_specs};
+pub use systems::write_systems;
 
 use std::fs;
 use std::path::{Path, PathBuf};

@@ -7,7 +7,9 @@ use std::process::ExitCode;
 const USAGE: &str = "\
 usage: cargo run --release -p packaging [-- OPTION]
 
-Builds the FMU libraries in release mode and writes target/fmu/<ModelIdentifier>.fmu.
+Builds the FMU libraries in release mode and writes target/fmu/<ModelIdentifier>.fmu,
+then the system files of the cases beside them: cases/<Case>.json, parameters/*.ssv|json,
+<Case>.ssp and <Case>/OspSystemStructure.xml.
 
 options:
   --update-model-descriptions  also rewrite the checked-in modelDescription/<ModelIdentifier>.xml
@@ -62,6 +64,9 @@ fn run(update: bool) -> Result<(), String> {
         }
     }
     for path in packaging::package(&ws, &specs)? {
+        eprintln!("packaging: wrote {}", relative(&ws, &path));
+    }
+    for path in packaging::write_systems(&ws, &specs)? {
         eprintln!("packaging: wrote {}", relative(&ws, &path));
     }
     Ok(())

@@ -50,7 +50,11 @@ impl FmuSpec {
 /// checked-in copies under `modelDescription/`.
 pub fn fmu_specs() -> Vec<FmuSpec> {
     vec![
-        FmuSpec::of::<auv_cmg_plant::Plant>("fmu-plant", "auv_cmg_plant", ""),
-        FmuSpec::of::<ftceso_smc_controller::Controller>("fmu-controller", "ftceso_smc_controller", ""),
+        FmuSpec::of::<auv_cmg_plant::Plant>("fmu-plant", "auv_cmg_plant", auv_cmg_plant::DOC_HTML),
+        FmuSpec::of::<ftceso_smc_controller::Controller>(
+            "fmu-controller",
+            "ftceso_smc_controller",
+            ftceso_smc_controller::DOC_HTML,
+        ),
     ]
 }
