@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FtcesoSmcController" guid="{c162cabe-e32c-3263-92fe-985d663310c3}" description="Finite-time extended-state-observer sliding-mode attitude controller with anti-windup and constrained steering for a pyramid cluster of four single-gimbal CMGs" author="auv-cmg-fmu developers" version="0.1.0" copyright="auv-cmg-fmu developers" license="MIT OR Apache-2.0" generationTool="auv-cmg-fmu 0.1.0 (fmu-runtime)" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FtcesoSmcController" guid="{620cea99-3e55-6899-1ebf-2f575ea35682}" description="Finite-time extended-state-observer sliding-mode attitude controller with anti-windup and constrained steering for a pyramid cluster of four single-gimbal CMGs" author="auv-cmg-fmu developers" version="0.1.0" copyright="auv-cmg-fmu developers" license="MIT OR Apache-2.0" generationTool="auv-cmg-fmu 0.1.0 (fmu-runtime)" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FtcesoSmcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -222,7 +222,7 @@
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="constraint_err" valueReference="58" description="Gimbal constraint error d1 - d2 + d3 - d4 (driven to 0 by null motion)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="singular" valueReference="59" description="True while the singularity-robust (damped) inverse is in use (|det(C Theta)| &lt; sing_eps)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>

@@ -107,6 +107,7 @@ const RAW: &[Variable] = &[
     )
     .depends_on(DELTA_IN),
     Variable::output("constraint_err", RAD, "Gimbal constraint error d1 - d2 + d3 - d4 (driven to 0 by null motion)")
+        .display("deg")
         .depends_on(DELTA_IN),
     Variable::output(
         "singular",
