@@ -27,14 +27,20 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from closed_loop import FMU_DIR, run_closed_loop  # noqa: E402
 
 
-def progress(done, total, started):
+def progress(done, total, started, _last=[-1]):
+    """A progress bar on a terminal; a line every 10 % otherwise (CI logs)."""
+    pct = int(100 * done / total) if total else 100
+    tty = sys.stderr.isatty()
+    if pct == _last[0] or (not tty and pct % 10 and done < total):
+        return
+    _last[0] = pct
     width = 40
-    frac = done / total if total else 1.0
-    filled = int(width * frac)
+    filled = width * pct // 100
     elapsed = time.time() - started
-    eta = elapsed / frac - elapsed if frac > 0 else float("nan")
-    sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {100 * frac:5.1f}%  {elapsed:6.1f} s elapsed, {eta:6.1f} s left")
-    if done >= total:
+    eta = elapsed * (total - done) / done if done else float("nan")
+    line = f"[{'#' * filled}{'.' * (width - filled)}] {pct:3d}%  {elapsed:6.1f} s elapsed, {eta:6.1f} s left"
+    sys.stderr.write(("\r" + line) if tty else (line + "\n"))
+    if tty and done >= total:
         sys.stderr.write("\n")
     sys.stderr.flush()
 
