@@ -194,3 +194,17 @@ fn errors_are_refused_and_set_fmu_state_recovers() {
         assert_eq!(fmi2FreeFMUstate(fmu.0, &mut s), OK);
     }
 }
+
+/// Regression: a huge communication step used to run for minutes inside fmi2DoStep.
+#[test]
+fn an_absurd_communication_step_is_refused_at_once() {
+    let fmu = initialized();
+    // SAFETY: a live component. 1e6 s at h_max = 1 ms is 1e9 internal steps: refused.
+    let status = unsafe { fmi2DoStep(fmu.0, 0.0, 1e6, fmi2True) };
+    assert_eq!(status, ERROR);
+    // The instance is in the Error state with its time unchanged.
+    let mut t = f64::NAN;
+    // SAFETY: a live component and a local.
+    assert_eq!(unsafe { auv_cmg_plant::fmi2_exports::fmi2GetRealStatus(fmu.0, 2, &mut t) }, OK);
+    assert_eq!(t, 0.0);
+}

@@ -231,6 +231,9 @@ pub struct Instance<M: Model> {
     mode: Mode,
     /// Every variable's value, indexed by value reference.
     values: Vec<f64>,
+    /// Where outputs are computed before they are accepted (same length as `values`), so
+    /// that non-finite outputs never overwrite the last good ones; allocated once.
+    scratch: Vec<f64>,
     /// The model; `None` until first needed in Initialization Mode.
     model: Option<M>,
     /// Outputs in `values` are out of date (an input or parameter changed).
@@ -266,6 +269,7 @@ impl<M: Model> Instance<M> {
             filter: LogFilter::new(logging_on),
             mode: Mode::Instantiated,
             values: crate::start_values::<M>(),
+            scratch: crate::start_values::<M>(),
             model: None,
             outputs_stale: true,
             start_time: 0.0,
@@ -528,21 +532,29 @@ impl<M: Model> Instance<M> {
             Mode::Instantiated => return Ok(()),
             _ => {}
         }
-        if let Some(model) = &self.model {
-            model.outputs(&mut self.values, self.time);
+        if self.model.is_some() {
+            self.accept_outputs(f, self.time)?;
             self.outputs_stale = false;
-            if let Some(bad) = self.first_non_finite_output() {
-                let (name, value) = (bad.name, self.values[bad.vr as usize]);
-                return Err(self.fail(f, &format!("output {name} = {value} is not finite at t = {}", self.time)));
-            }
         }
         Ok(())
     }
 
-    fn first_non_finite_output(&self) -> Option<&'static Variable> {
-        M::variables().iter().find(|v| {
-            matches!(v.causality, Causality::Output | Causality::Local) && !self.values[v.vr as usize].is_finite()
-        })
+    /// Computes the outputs at `t` from the current model into the scratch buffer and, if
+    /// they are all finite, makes them the values (a swap, no allocation). Otherwise the
+    /// values keep their last good outputs and the call is refused.
+    fn accept_outputs(&mut self, f: Func, t: f64) -> Result<(), Status> {
+        let Some(model) = &self.model else { return Ok(()) };
+        self.scratch.copy_from_slice(&self.values);
+        model.outputs(&mut self.scratch, t);
+        let bad = M::variables().iter().find(|v| {
+            matches!(v.causality, Causality::Output | Causality::Local) && !self.scratch[v.vr as usize].is_finite()
+        });
+        if let Some(bad) = bad {
+            let value = self.scratch[bad.vr as usize];
+            return Err(self.fail(f, &format!("output {} = {value} is not finite at t = {t}", bad.name)));
+        }
+        std::mem::swap(&mut self.values, &mut self.scratch);
+        Ok(())
     }
 
     // ---- get -------------------------------------------------------------------------
@@ -575,7 +587,7 @@ impl<M: Model> Instance<M> {
                 M::variables().len().saturating_sub(1)
             )),
             Some(v) if v.ty != ty => {
-                Err(format!("is the {} variable {}, not a {}", v.ty.element(), v.name, ty.element()))
+                Err(format!("is the {} variable {}, not of type {}", v.ty.element(), v.name, ty.element()))
             }
             Some(v) => Ok(v),
         }
@@ -769,11 +781,16 @@ impl<M: Model> Instance<M> {
                 );
             }
         }
-        self.time = t + h;
-        self.outputs_stale = true;
-        if let Err(s) = self.refresh_outputs(F) {
+        // Outputs at t + h are checked before anything is committed: a refused step keeps
+        // the model, the time and the outputs of t.
+        if let Err(s) = self.accept_outputs(F, t + h) {
+            if let Some(model) = self.model.as_mut() {
+                *model = backup;
+            }
             return s;
         }
+        self.time = t + h;
+        self.outputs_stale = false;
         self.last_successful_time = self.time;
         Status::Ok
     }

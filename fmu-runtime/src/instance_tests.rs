@@ -266,7 +266,7 @@ fn unknown_and_mistyped_value_references_are_refused() {
     assert!(last_error(&log).contains("vr[0] = 99: unknown value reference (this FMU has value references 0..4)"));
     let (mut i, log) = in_mode(Mode::StepComplete);
     assert_eq!(i.get_integer(&[X], &mut [0]), Status::Error);
-    assert!(last_error(&log).contains("is the Real variable x, not a Integer"), "{}", last_error(&log));
+    assert!(last_error(&log).contains("is the Real variable x, not of type Integer"), "{}", last_error(&log));
     let (mut i, _) = in_mode(Mode::StepComplete);
     assert_eq!(i.set_real(&[Y], &[1.0]), Status::Error, "outputs cannot be set");
     let (mut i, _) = in_mode(Mode::StepComplete);
@@ -361,4 +361,25 @@ fn debug_logging_filters_by_category_and_quiet_by_default() {
         log.lock().unwrap().iter().all(|e| e.1 != Category::Events || e.0 != Status::Ok || !e.2.contains("terminated"))
     );
     assert_eq!(i.set_debug_logging(true, &["bogus"]), Status::Error);
+}
+
+/// Regression: a refused read used to leave the non-finite outputs in the values.
+#[test]
+fn non_finite_outputs_never_replace_the_last_good_ones() {
+    let (mut i, log) = in_mode(Mode::StepComplete);
+    let mut y = [0.0];
+    assert_eq!(i.get_real(&[Y], &mut y), Status::Ok);
+    assert_eq!(i.set_real(&[U], &[f64::MAX]), Status::Ok, "x + u = 2 + MAX is still finite");
+    assert_eq!(i.get_real(&[Y], &mut y), Status::Ok);
+    let (mut i, log2) = in_mode(Mode::StepComplete);
+    assert_eq!(i.set_real(&[K, U], &[0.0, f64::MAX]), Status::Ok);
+    // The step keeps x = 2 + MAX/2 finite, but y = x + u overflows: refused, nothing
+    // committed (time, state and outputs of t = 0).
+    assert_eq!(i.do_step(0.0, 0.5), Status::Error);
+    assert!(last_error(&log2).contains("output y = inf is not finite at t = 0.5"), "{}", last_error(&log2));
+    assert_eq!(i.time(), 0.0);
+    assert_eq!(i.values()[X as usize], 2.0);
+    assert_eq!(i.values()[Y as usize], 2.0, "the outputs of t = 0 are kept");
+    assert_eq!(i.get_real_status(StatusKind::LastSuccessfulTime), Ok(0.0));
+    drop(log);
 }
