@@ -52,11 +52,14 @@
 //!    jumps from `tanh(l1 l2 / 2)` to 1 at `|x| = l2`, and `tau_d` contains `sign(S)`
 //!    and the switch `sf`), so no method keeps its formal order across those
 //!    surfaces; what matters is stability and a small discretisation limit cycle.
-//!    The observer is not stiff at the design gains: the fastest linearised mode in
-//!    the `sgmf` band is about `g2 l1 / 2 = 45 1/s` (`h lambda = 0.045`, far inside
-//!    RK4's stability region), the `b1, b2 > 1` terms stay mild for `|S~| < 1e3`,
-//!    and the non-Lipschitz `g1 |S~|^(a1-1)` gain only reaches `2.8/h` at
-//!    `|S~| ~ (g1 h / 2.8)^(1/(1-a1)) ~ 1e-9`, the amplitude of the resulting limit
+//!    The observer is not stiff at the design gains (`docs/GAINS.md`): the linearised
+//!    `sgmf` band contributes `g2 l1 / 2 = g4 l1 / 2 = 150 1/s`, and the power terms
+//!    stiffen the error dynamics as `S~` shrinks (`|S~| = 1e-4`: effective gains
+//!    `g1 a1 |S~|^(a1-1) = 670`, `g3 a2 |S~|^(a2-1) = 3e4`, fastest mode about
+//!    `1e3 1/s`, `h lambda = 1` at `h_int = 1e-3` s, inside RK4's stability interval
+//!    of 2.78); the `b1, b2 > 1` terms stay mild for `|S~| < 1e3`, and the
+//!    non-Lipschitz `g1 |S~|^(a1-1)` gain only reaches `2.8/h` at
+//!    `|S~| ~ (g1 h / 2.8)^(1/(1-a1)) ~ 3e-6`, the amplitude of the resulting limit
 //!    cycle. Adaptive or implicit methods would buy nothing at switching surfaces,
 //!    so a fixed-step RK4 (deterministic, allocation-free) is used.
 //! 2. `w`: a dedicated step, [`compensator_step`]. Outside the ball `||w|| <= w_bar`
@@ -153,28 +156,32 @@ pub const IX_GHAT: usize = 7;
 /// Offset of the anti-windup state `w` (varpi).
 pub const IX_W: usize = 10;
 
-/// Default values: gains (MODEL.md's untuned "starting point"), actuator and
-/// CMG constants, preset-A hydrodynamics. Named so that the lead can retune them
-/// (e.g. `J0` after the momentum study) in one place.
+/// Default values: the gains chosen by the closed-loop study (`docs/GAINS.md`,
+/// harness `examples/study.rs`), actuator and CMG constants (J0 sized by
+/// `docs/MOMENTUM.md`), preset-A hydrodynamics. MODEL.md's untuned starting point is
+/// recorded in `docs/GAINS.md` with the effect of each change.
 pub mod defaults {
-    /// K1 diagonal (sliding surface).
-    pub const K1_MAT: [f64; 3] = [1.0, 1.0, 1.0];
+    /// K1 diagonal (sliding surface). The roll entry is 5x the others: roll is the
+    /// cheap axis (inertia 0.25 vs 8.3 kg m^2, damping K_pp = -0.13), so Case 1's
+    /// 284 deg unwinding runs mostly in roll and costs ~50 N m s instead of ~400
+    /// (docs/GAINS.md, docs/MOMENTUM.md).
+    pub const K1_MAT: [f64; 3] = [5.0, 1.0, 1.0];
     /// Reaching-law gain on S (proof: k1 > 1/2).
-    pub const K1: f64 = 2.0;
-    /// Constant-rate reaching gain (proof: k2 >= G_M).
-    pub const K2: f64 = 10.0;
+    pub const K1: f64 = 5.0;
+    /// Constant-rate reaching gain (proof: k2 >= G_M; equality used).
+    pub const K2: f64 = 0.5;
     /// Power-rate reaching gain.
     pub const K3: f64 = 0.5;
     /// Anti-windup feedback gain.
     pub const K4: f64 = 1.0;
     /// Observer gains gamma_1..4 (> 1).
-    pub const G1: f64 = 5.0;
+    pub const G1: f64 = 60.0;
     /// gamma_2.
-    pub const G2: f64 = 1.5;
+    pub const G2: f64 = 5.0;
     /// gamma_3.
-    pub const G3: f64 = 10.0;
+    pub const G3: f64 = 300.0;
     /// gamma_4.
-    pub const G4: f64 = 1.5;
+    pub const G4: f64 = 5.0;
     /// alpha_1 in (0.5, 1).
     pub const A1: f64 = 0.7;
     /// sgmf slope parameter lambda_1 > 0.
@@ -189,18 +196,21 @@ pub mod defaults {
     pub const C2: f64 = 0.5;
     /// Anti-windup dead-zone radius.
     pub const W_BAR: f64 = 0.01;
-    /// Robust-term amplitude sigma.
+    /// Robust-term amplitude sigma (above the observer residual, max 1.2 rad/s^2).
     pub const SIGMA: f64 = 1.5;
     /// Robust-term smoothing rho.
     pub const RHO: f64 = 0.05;
-    /// Switch threshold G_M.
-    pub const G_M: f64 = 8.0;
+    /// Switch threshold G_M (rad/s^2, on ||G^||).
+    pub const G_M: f64 = 0.5;
     /// Null-motion gain lambda.
     pub const LAMBDA: f64 = 2.0;
     /// Torque bound per axis, N m.
     pub const TAU_MAX: f64 = 100.0;
-    /// Per-gyro angular momentum, N m s (to be sized by the momentum study).
-    pub const J0: f64 = 100.0;
+    /// Per-gyro angular momentum, N m s, sized by the momentum study
+    /// (docs/MOMENTUM.md): 180 is the least J0 that keeps both 60 s cases above
+    /// the singularity margin; 300 keeps |det(C Theta)| >= 2.8 over 60 s and both
+    /// cases singularity-free to 80 s. Must equal the plant's J0.
+    pub const J0: f64 = 300.0;
     /// Pyramid skew angle acos(1/sqrt 3), rad.
     pub const BETA: f64 = 0.955_316_618_124_509_2;
     /// Singularity threshold on |det(C Theta)|: 10 % of its delta = 0 value.
@@ -372,7 +382,7 @@ impl Default for Params {
 }
 
 impl Params {
-    /// The defaults: MODEL.md's starting-point gains, J0 = 100, nominal model
+    /// The defaults: the study's gains (`docs/GAINS.md`), J0 = 300, nominal model
     /// 0.8 x preset A, reference of the paper's Case 1.
     pub fn case1() -> Self {
         use defaults::preset_a as a;

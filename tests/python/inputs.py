@@ -26,7 +26,7 @@ COLUMNS = ["time"] + [f"delta_dot_cmd[{k}]" for k in range(1, 5)]
 
 def gimbal_rates(t: float) -> np.ndarray:
     """The gimbal-rate command profile (rad/s): a different sinusoid on each gimbal plus
-    two steps; small enough that the default vehicle (J0 = 100 N m s) stays well behaved."""
+    two steps; small enough that the default vehicle (J0 = 300 N m s) stays well behaved."""
     step1 = 0.01 if 4.0 <= t < 9.0 else 0.0
     step3 = -0.015 if 12.0 <= t < 15.0 else 0.0
     return np.array([

@@ -269,6 +269,11 @@ def test_rk4_is_fourth_order():
     def final(h_max):
         p = prof.full_params()
         p["h_max"] = h_max
+        # J0 pinned at 100 N m s: the gyroscopic (nutation) frequency grows with the stored
+        # momentum, and at the default 300 the steps 0.04..0.01 are not yet in RK4's
+        # asymptotic range (measured ratios 16.0 and 22.6). The order is a property of the
+        # integrator, so the test fixes the stiffness.
+        p["J0"] = 100.0
         return _run(p, U, H, n)[2][-1]
 
     ref = final(0.04 / 32)

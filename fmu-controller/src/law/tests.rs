@@ -670,6 +670,11 @@ fn nominal_plant_moment(q: &[f64; 4], nu1: &[f64; 3], nu2: &[f64; 3]) -> [f64; 3
 fn check_f_against_nominal_plant(exact: bool) -> (f64, f64) {
     let mut p = Params::case1();
     p.exact_error_kinematics = exact;
+    // The test's own J0 (the identity is linear in H): the open-loop test plant nutates
+    // at about |H| / sqrt(I0x I0y), 45 rad/s at J0 = 100 with this delta, and the
+    // 4th-order stencil's h^4/30 omega^5 truncation stays below 1e-9 only up to
+    // about that (at J0 = 300 it is 130 rad/s and 1.4e-8).
+    p.j0 = 100.0;
     let i0 = [0.8 * (0.177 + 0.0704), 0.8 * (3.45 + 4.88), 0.8 * (3.45 + 4.88)];
     for (a, b) in p.i0().iter().zip(&i0) {
         assert!((a - b).abs() < 1e-15);
@@ -805,7 +810,7 @@ fn validate_rejects_bad_parameters() {
         assert!(b.validate().is_err(), "{b:?}");
     }
     assert!(!Params { c1: 0.9, ..ok }.satisfies_proof_conditions()); // c1 <= 1/2 + k4^2/2
-    assert!(!Params { k2: 7.0, ..ok }.satisfies_proof_conditions()); // k2 < G_M
+    assert!(!Params { k2: 0.9 * ok.g_m, ..ok }.satisfies_proof_conditions()); // k2 < G_M
 }
 
 /// Closed-loop smoke test against an independently written rotational plant
@@ -878,8 +883,9 @@ fn closed_loop_case2_smoke() {
         t += big_h;
     }
     // |xi_e| falls from 0.866 within 5 s and stays small to 15 s (measured max
-    // 0.11 over [5, 15] s with these untuned gains and J0 = 100; 0.2 asserted:
-    // a smoke test of the wiring, not a performance spec).
+    // 0.095 over [5, 15] s with the default gains and J0 = 300 at this 10 ms step;
+    // 0.11 with MODEL.md's starting point and J0 = 100; 0.2 asserted: a smoke test
+    // of the wiring, not a performance spec).
     assert!(xi0 > 0.8);
     assert!(worst_late < 0.2, "{worst_late}");
 }

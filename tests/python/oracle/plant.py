@@ -84,7 +84,7 @@ def default_params():
     p = {
         "m": 30.48, "Ix": 0.177, "Iy": 3.45, "Iz": 3.45,
         "h_meta": 0.02, "g": 9.8,
-        "J0": 100.0, "beta": math.acos(1.0 / SQRT3), "rate_max": 2.0,
+        "J0": 300.0, "beta": math.acos(1.0 / SQRT3), "rate_max": 2.0,
         "h_max": 0.001,
     }
     p.update(dict(zip(HYDRO_NAMES, _PRESET_A_HYDRO)))
