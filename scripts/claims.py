@@ -120,8 +120,9 @@ def table(case, m, extra):
     rows.append(("displacement ||eta1(T) - eta1(0)|| (m)", fmt(m["displacement"]), "(not claimed)", "-"))
     rows.append(("max |H| per axis (N m s)", ", ".join(fmt(v) for v in m["max_abs_h"]), "(the paper does not discuss momentum)", "-"))
     out = [f"### Case {case} (run length {fmt(m['run_length'])} s)", "", "| figure | measured | the paper's claim | verdict |", "|---|---|---|---|"]
-    out += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows]
-    return "\n".join(out)
+    esc = lambda x: x.replace("|", "\\|")  # noqa: E731
+    out += [f"| {esc(a)} | {esc(b)} | {esc(c)} | {esc(d)} |" for a, b, c, d in rows]
+    return "\n".join(out) + "\n"
 
 
 def main():
