@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AuvCmgPlant" guid="{0106967f-0e23-d902-3d88-db14844a9ed9}" description="REMUS-class AUV in 6 DOF (Prestero hydrodynamics, metacentric restoring moment, disturbances, time-varying inertia) with an internal pyramid cluster of four single-gimbal control moment gyros" author="auv-cmg-fmu developers" version="0.1.0" copyright="auv-cmg-fmu developers" license="MIT OR Apache-2.0" generationTool="auv-cmg-fmu 0.1.0 (fmu-runtime)" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AuvCmgPlant" guid="{62f383a8-b12a-0d8b-a63a-c8418b218929}" description="REMUS-class AUV in 6 DOF (Prestero hydrodynamics, metacentric restoring moment, disturbances, time-varying inertia) with an internal pyramid cluster of four single-gimbal control moment gyros" author="auv-cmg-fmu developers" version="0.1.0" copyright="auv-cmg-fmu developers" license="MIT OR Apache-2.0" generationTool="auv-cmg-fmu 0.1.0 (fmu-runtime)" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AuvCmgPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -44,18 +44,18 @@
     <Category name="logEvents" description="Life-cycle events: instantiation, initialization, reset, termination, state save/restore"/>
     <Category name="logCalls" description="Every FMI function call with its arguments (verbose)"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="60.0" tolerance="1e-6" stepSize="0.01"/>
+  <DefaultExperiment startTime="0.0" stopTime="60.0" tolerance="1e-6" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="delta_dot_cmd[1]" valueReference="0" description="Gimbal rate command, gimbal 1 (clamped to +-rate_max)" causality="input" variability="continuous">
+    <ScalarVariable name="delta_dot_cmd[1]" valueReference="0" description="Gimbal rate command, gimbal 1 (dead zone, clamp to +-rate_max, effectiveness, stuck are applied)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_dot_cmd[2]" valueReference="1" description="Gimbal rate command, gimbal 2 (clamped to +-rate_max)" causality="input" variability="continuous">
+    <ScalarVariable name="delta_dot_cmd[2]" valueReference="1" description="Gimbal rate command, gimbal 2 (dead zone, clamp to +-rate_max, effectiveness, stuck are applied)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_dot_cmd[3]" valueReference="2" description="Gimbal rate command, gimbal 3 (clamped to +-rate_max)" causality="input" variability="continuous">
+    <ScalarVariable name="delta_dot_cmd[3]" valueReference="2" description="Gimbal rate command, gimbal 3 (dead zone, clamp to +-rate_max, effectiveness, stuck are applied)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_dot_cmd[4]" valueReference="3" description="Gimbal rate command, gimbal 4 (clamped to +-rate_max)" causality="input" variability="continuous">
+    <ScalarVariable name="delta_dot_cmd[4]" valueReference="3" description="Gimbal rate command, gimbal 4 (dead zone, clamp to +-rate_max, effectiveness, stuck are applied)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_u" valueReference="4" description="Propeller thrust along body x" causality="input" variability="continuous">
@@ -148,16 +148,16 @@
     <ScalarVariable name="tau_cmg[3]" valueReference="33" description="CMG torque on the vehicle -J0 C(delta) delta_dot, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_dot[1]" valueReference="34" description="Applied (clamped) gimbal rate 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="delta_dot[1]" valueReference="34" description="Applied gimbal rate 1 (after dead zone, clamp, effectiveness, stuck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_dot[2]" valueReference="35" description="Applied (clamped) gimbal rate 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="delta_dot[2]" valueReference="35" description="Applied gimbal rate 2 (after dead zone, clamp, effectiveness, stuck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_dot[3]" valueReference="36" description="Applied (clamped) gimbal rate 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="delta_dot[3]" valueReference="36" description="Applied gimbal rate 3 (after dead zone, clamp, effectiveness, stuck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_dot[4]" valueReference="37" description="Applied (clamped) gimbal rate 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="delta_dot[4]" valueReference="37" description="Applied gimbal rate 4 (after dead zone, clamp, effectiveness, stuck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="d[1]" valueReference="38" description="Disturbance d(t) about body x (without d_ext)" causality="output" variability="continuous" initial="calculated">
@@ -314,7 +314,7 @@
       <Real start="-2.0"/>
     </ScalarVariable>
     <ScalarVariable name="J0" valueReference="89" description="Angular momentum of each gyro (see docs/MOMENTUM.md for the sizing)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s" min="0.0" start="100.0"/>
+      <Real unit="N.m.s" min="0.0" start="300.0"/>
     </ScalarVariable>
     <ScalarVariable name="beta" valueReference="90" description="Pyramid skew angle, acos(1/sqrt 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.9553166181245092"/>
@@ -420,6 +420,33 @@
     </ScalarVariable>
     <ScalarVariable name="h_max" valueReference="124" description="Longest internal RK4 step; each communication step is split into ceil(H/h_max) equal steps" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" min="1e-7" max="1.0" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="dead_zone" valueReference="125" description="Gimbal dead zone: |cmd| &lt;= dead_zone gives no rate, larger commands give cmd - sign(cmd)*dead_zone" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="effectiveness[1]" valueReference="126" description="Gimbal-rate effectiveness, gimbal 1: applied rate = effectiveness * clamp(dead-zoned cmd)" causality="parameter" variability="tunable" initial="exact">
+      <Real min="0.0" max="1.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="effectiveness[2]" valueReference="127" description="Gimbal-rate effectiveness, gimbal 2: applied rate = effectiveness * clamp(dead-zoned cmd)" causality="parameter" variability="tunable" initial="exact">
+      <Real min="0.0" max="1.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="effectiveness[3]" valueReference="128" description="Gimbal-rate effectiveness, gimbal 3: applied rate = effectiveness * clamp(dead-zoned cmd)" causality="parameter" variability="tunable" initial="exact">
+      <Real min="0.0" max="1.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="effectiveness[4]" valueReference="129" description="Gimbal-rate effectiveness, gimbal 4: applied rate = effectiveness * clamp(dead-zoned cmd)" causality="parameter" variability="tunable" initial="exact">
+      <Real min="0.0" max="1.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="stuck[1]" valueReference="130" description="Gimbal 1 stuck: its applied rate is 0 whatever the command" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="stuck[2]" valueReference="131" description="Gimbal 2 stuck: its applied rate is 0 whatever the command" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="stuck[3]" valueReference="132" description="Gimbal 3 stuck: its applied rate is 0 whatever the command" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="stuck[4]" valueReference="133" description="Gimbal 4 stuck: its applied rate is 0 whatever the command" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -82,6 +82,10 @@ pub fn params_from(values: &[f64]) -> Params {
         j0: g(v::J0),
         beta: g(v::BETA_P),
         rate_max: g(v::RATE_MAX),
+        dead_zone: g(v::DEAD_ZONE),
+        effectiveness: arr(values, v::EFFECTIVENESS),
+        // Booleans are stored as 0.0 / 1.0.
+        stuck: arr::<4>(values, v::STUCK).map(|b| b != 0.0),
         c_sig: arr(values, v::C_SIG),
         a_d: arr(values, v::A_D),
         w_d: arr(values, v::W_D),
@@ -121,7 +125,7 @@ impl Model for Plant {
         version: env!("CARGO_PKG_VERSION"),
         copyright: "auv-cmg-fmu developers",
         license: "MIT OR Apache-2.0",
-        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 60.0, tolerance: 1e-6, step_size: 0.01 },
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 60.0, tolerance: 1e-6, step_size: 0.001 },
         can_get_and_set_fmu_state: true,
         can_serialize_fmu_state: true,
     };
@@ -209,6 +213,60 @@ mod tests {
         }
     }
 
+    /// The fault parameters: tunable (so a master can inject a fault in StepComplete),
+    /// Boolean `stuck`, ranges as documented, read into `Params`, and acting through the
+    /// model: a gimbal stuck mid-run keeps its angle to the bit, `delta_dot` reports the
+    /// applied rate (0), and `tau_cmg` is built from the applied rates.
+    #[test]
+    fn fault_parameters_reach_the_physics() {
+        use fmu_runtime::{Causality, VarType, vars::Variability};
+        for (i, var) in VARIABLES[v::DEAD_ZONE..v::STUCK + 4].iter().enumerate() {
+            assert_eq!((var.causality, var.variability), (Causality::Parameter, Variability::Tunable), "{}", var.name);
+            let want_ty = if i >= 5 { VarType::Boolean } else { VarType::Real };
+            assert_eq!(var.ty, want_ty, "{}", var.name);
+        }
+        let dz = &VARIABLES[v::DEAD_ZONE];
+        assert_eq!((dz.unit, dz.display_unit, dz.min, dz.max), (Some("rad/s"), Some("deg/s"), Some(0.0), None));
+        for var in &VARIABLES[v::EFFECTIVENESS..v::EFFECTIVENESS + 4] {
+            assert_eq!((var.start, var.min, var.max), (1.0, Some(0.0), Some(1.0)), "{}", var.name);
+        }
+        for var in &VARIABLES[v::STUCK..v::STUCK + 4] {
+            assert_eq!(var.start, 0.0, "{}", var.name);
+        }
+
+        let mut values = fmu_runtime::start_values::<Plant>();
+        values[v::DEAD_ZONE] = 0.05;
+        values[v::EFFECTIVENESS..v::EFFECTIVENESS + 4].copy_from_slice(&[0.5, 1.0, 0.0, 0.25]);
+        values[v::STUCK + 2] = 1.0;
+        let p = params_from(&values);
+        assert_eq!((p.dead_zone, p.effectiveness, p.stuck), (0.05, [0.5, 1.0, 0.0, 0.25], [false, false, true, false]));
+
+        let mut values = fmu_runtime::start_values::<Plant>();
+        values[v::DELTA_DOT_CMD..v::DELTA_DOT_CMD + 4].copy_from_slice(&[0.2, -0.3, 0.4, -0.5]);
+        let mut plant = Plant::new(&values, 0.0).unwrap();
+        let h = 0.01;
+        for k in 0..10 {
+            plant.do_step(&values, k as f64 * h, h).unwrap();
+        }
+        let before = plant.x;
+        values[v::STUCK] = 1.0; // fault injected at t = 0.1 s
+        for k in 10..20 {
+            plant.do_step(&values, k as f64 * h, h).unwrap();
+        }
+        assert_eq!(plant.x[physics::I_DELTA].to_bits(), before[physics::I_DELTA].to_bits());
+        assert!(plant.x[physics::I_DELTA + 1] < before[physics::I_DELTA + 1]);
+        plant.outputs(&mut values, 0.2);
+        assert_eq!(values[v::DELTA_DOT..v::DELTA_DOT + 4], [0.0, -0.3, 0.4, -0.5]);
+        let p = params_from(&values);
+        let delta: [f64; 4] = arr(&values, v::DELTA);
+        let cd = physics::cmg_jacobian(p.beta, &delta);
+        let rates = [0.0, -0.3, 0.4, -0.5];
+        for r in 0..3 {
+            let want = -p.j0 * (0..4).map(|j| cd[r][j] * rates[j]).sum::<f64>();
+            assert!((values[v::TAU_CMG + r] - want).abs() < 1e-12, "tau_cmg[{}]", r + 1);
+        }
+    }
+
     #[test]
     fn group_offsets_name_contiguous_arrays() {
         let groups: &[(usize, &str, usize)] = &[
@@ -235,6 +293,8 @@ mod tests {
             (v::NU1_0, "nu1_0", 3),
             (v::NU2_0, "nu2_0", 3),
             (v::DELTA_0, "delta_0", 4),
+            (v::EFFECTIVENESS, "effectiveness", 4),
+            (v::STUCK, "stuck", 4),
         ];
         for &(start, base, len) in groups {
             for k in 0..len {

@@ -5,6 +5,8 @@
 //! This module is pure Rust and knows nothing about FMI. It provides
 //!
 //! * the right-hand side of the 17-state ODE ([`derivatives`]),
+//! * the gimbal actuator model with its fault modes (dead zone, rate limit, loss of
+//!   effectiveness, stuck gimbal: [`applied_rates`]),
 //! * a classic fourth-order Runge-Kutta step with quaternion re-normalisation
 //!   ([`rk4_step`]) and a fixed-substep driver for one communication step ([`advance`]),
 //! * the quantities the paper plots ([`outputs`]).
@@ -54,12 +56,23 @@ pub const I_DELTA: usize = 13;
 
 /// Default per-gyro angular momentum `J0` in N m s.
 ///
-/// Provisional value: MODEL.md 1.3 says `J0` must be of order 10^2 N m s for the paper's
-/// runs to stay singularity-free; the lead finalises it from the project's momentum study.
-pub const DEFAULT_J0: f64 = 100.0;
+/// Sized by the project's momentum study (`docs/MOMENTUM.md`): the least `J0` that keeps
+/// both paper cases singularity-free over 60 s is 180 N m s; 300 leaves min |det(C Theta)|
+/// >= 2.8 over 60 s and stays singularity-free to 80 s. Must equal the controller's `J0`.
+pub const DEFAULT_J0: f64 = 300.0;
 
-/// Default gimbal rate limit in rad/s (provisional, see [`DEFAULT_J0`]).
+/// Default gimbal rate limit in rad/s: the paper's cases peak at 0.30 rad/s
+/// (`docs/GAINS.md`), so the limit does not bind in them.
 pub const DEFAULT_RATE_MAX: f64 = 2.0;
+
+/// Default gimbal dead zone in rad/s: none.
+pub const DEFAULT_DEAD_ZONE: f64 = 0.0;
+
+/// Default gimbal-rate effectiveness: full (no loss).
+pub const DEFAULT_EFFECTIVENESS: [f64; 4] = [1.0; 4];
+
+/// Default stuck flags: no gimbal stuck.
+pub const DEFAULT_STUCK: [bool; 4] = [false; 4];
 
 /// Plant parameters.
 ///
@@ -72,6 +85,11 @@ pub const DEFAULT_RATE_MAX: f64 = 2.0;
 /// * `d(t) = c_sig .* sign0(nu2) + a_d .* sin(w_d t)`
 /// * `I(t) = diag(ix, iy, iz) + diag(a_i .* sin(w_i t))`,
 ///   `I'(t) = diag(a_i .* w_i .* cos(w_i t))`.
+///
+/// Actuator faults (`dead_zone`, `effectiveness`, `stuck`, see [`applied_rates`]): the
+/// presets carry the no-fault values [`DEFAULT_DEAD_ZONE`], [`DEFAULT_EFFECTIVENESS`]
+/// and [`DEFAULT_STUCK`], with which the applied rates are bit for bit those of
+/// [`clamp_rates`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
     /// Vehicle mass, kg.
@@ -168,6 +186,15 @@ pub struct Params {
     pub beta: f64,
     /// Gimbal rate limit, rad/s (expected >= 0; a negative value acts as its magnitude).
     pub rate_max: f64,
+    /// Gimbal dead zone, rad/s (expected >= 0; a negative value acts as its magnitude):
+    /// commands with `|cmd| <= dead_zone` give no rate, larger ones `cmd - sign(cmd) dead_zone`
+    /// (see [`apply_dead_zone`]).
+    pub dead_zone: f64,
+    /// Gimbal-rate effectiveness per gimbal (expected in `[0, 1]`, applied as given):
+    /// the applied rate is `effectiveness[i]` times the dead-zoned, clamped command.
+    pub effectiveness: [f64; 4],
+    /// Stuck gimbals: a stuck gimbal's applied rate is 0 whatever the command.
+    pub stuck: [bool; 4],
     /// Coefficients of the sign (Coulomb-like) part of `d(t)`, N m.
     pub c_sig: [f64; 3],
     /// Amplitudes of the sinusoidal part of `d(t)`, N m.
@@ -241,6 +268,9 @@ impl Params {
             j0: DEFAULT_J0,
             beta: default_beta(),
             rate_max: DEFAULT_RATE_MAX,
+            dead_zone: DEFAULT_DEAD_ZONE,
+            effectiveness: DEFAULT_EFFECTIVENESS,
+            stuck: DEFAULT_STUCK,
             c_sig: [0.0; 3],
             a_d: [1.0, 1.0, 1.0],
             w_d: [0.1, 0.2, 0.3],
@@ -336,7 +366,8 @@ impl Default for Params {
 /// The plant's inputs, held constant (zero-order hold) over a communication step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Inputs {
-    /// Commanded gimbal rates, rad/s (clamped to `[-rate_max, rate_max]` before use).
+    /// Commanded gimbal rates, rad/s (passed through the actuator model [`applied_rates`]
+    /// before use).
     pub delta_dot_cmd: [f64; 4],
     /// Propeller thrust along body x, N.
     pub tau_u: f64,
@@ -362,7 +393,7 @@ pub struct Outputs {
     /// Torque the cluster exerts on the vehicle, `-J0 C(delta) delta_dot`, body frame, N m
     /// (the gyroscopic part `-nu2 x H` is not included).
     pub tau_cmg: [f64; 3],
-    /// The clamped gimbal rates actually applied, rad/s.
+    /// The gimbal rates actually applied, rad/s: [`applied_rates`] of the command.
     pub delta_dot: [f64; 4],
     /// The disturbance `d(t)` (without `d_ext`), N m.
     pub d: [f64; 3],
@@ -415,6 +446,52 @@ pub fn clamp_rates(rate_max: f64, cmd: &[f64; 4]) -> [f64; 4] {
         *o = if lim.is_nan() { f64::NAN } else { clamp_nopanic(c, -lim, lim) };
     }
     out
+}
+
+/// The dead-zone nonlinearity in its standard continuous form, per gimbal:
+///
+/// ```text
+/// dz(c) = 0                    for |c| <= d
+///       = c - sign(c) d        for |c| >  d,      d = |dead_zone|
+/// ```
+///
+/// so the characteristic is continuous (no jump of `d` at the edge of the band) and has
+/// slope 1 outside it. Inside the band the result is a zero with the sign of `c`, so
+/// `d = 0` returns every command bit for bit (including `-0.0`). A NaN command or a NaN
+/// `dead_zone` yields NaN; an infinite command stays infinite (the clamp then limits it).
+pub fn apply_dead_zone(dead_zone: f64, cmd: &[f64; 4]) -> [f64; 4] {
+    let d = dead_zone.abs();
+    cmd.map(|c| {
+        if c.abs() <= d {
+            0.0_f64.copysign(c)
+        } else if c > 0.0 {
+            c - d
+        } else {
+            c + d // c < 0, or NaN (c or d), which propagates
+        }
+    })
+}
+
+/// The gimbal rates the actuators actually apply for the command `cmd`, in this order:
+///
+/// 1. dead zone ([`apply_dead_zone`] with `p.dead_zone`): `r1 = dz(cmd)`;
+/// 2. rate limit ([`clamp_rates`] with `p.rate_max`): `r2 = clamp(r1, -rate_max, rate_max)`;
+/// 3. loss of effectiveness: `r3 = effectiveness .* r2` (elementwise, as given);
+/// 4. stuck gimbals: `r4[i] = 0` where `stuck[i]`, whatever the command (even NaN).
+///
+/// The dead zone acts on the command before the limit (the servo does not react to
+/// small commands; a large command still drives the gimbal at `rate_max`), and the
+/// effectiveness scales the achieved rate, so a gimbal with effectiveness `e` never
+/// exceeds `e rate_max`. With the no-fault values (`dead_zone = 0`, `effectiveness = 1`,
+/// no gimbal stuck) the result equals [`clamp_rates`] bit for bit: `dz` is then the
+/// identity, `1.0 * r` is exact, and no entry is replaced.
+///
+/// The command is held over the communication step, so the applied rates are constant
+/// inside a step, and the same at all four RK4 stages; changing a fault parameter
+/// between steps (fault injection) takes effect from the next step on.
+pub fn applied_rates(p: &Params, cmd: &[f64; 4]) -> [f64; 4] {
+    let r = clamp_rates(p.rate_max, &apply_dead_zone(p.dead_zone, cmd));
+    core::array::from_fn(|i| if p.stuck[i] { 0.0 } else { p.effectiveness[i] * r[i] })
 }
 
 /// The rotation matrix `E(q)` of (7), body to earth, for `q = [xi1, xi2, xi3, eta]`.
@@ -575,7 +652,8 @@ pub fn hydrodynamics(
 ///   `f2 = [K; M; N] + d(t) + d_ext - J0 C(delta) delta' - nu2 x (I(t) nu2 + H(delta)) - I'(t) nu2`,
 ///   solved by LU with partial pivoting on the static 6 x 6 system (a singular `M` gives
 ///   NaN accelerations instead of a panic);
-/// * `delta' = clamp(delta_dot_cmd, -rate_max, rate_max)` (see [`clamp_rates`]).
+/// * `delta' = applied_rates(delta_dot_cmd)`: dead zone, clamp to `[-rate_max, rate_max]`,
+///   effectiveness, stuck gimbals (see [`applied_rates`]).
 ///
 /// Time enters only through `d(t)`, `I(t)` and `I'(t)`; the inputs are held.
 pub fn derivatives(p: &Params, t: f64, x: &[f64; NX], u: &Inputs) -> [f64; NX] {
@@ -593,7 +671,7 @@ pub fn derivatives(p: &Params, t: f64, x: &[f64; NX], u: &Inputs) -> [f64; NX] {
     let dxi: [f64; 3] = core::array::from_fn(|k| 0.5 * (eta * nu2[k] + xi_x_nu2[k]));
     let deta = -0.5 * dot(&xi, &nu2);
 
-    let ddelta = clamp_rates(p.rate_max, &u.delta_dot_cmd);
+    let ddelta = applied_rates(p, &u.delta_dot_cmd);
 
     let (fx, fk) = hydrodynamics(p, &e, &nu1, &nu2, u.tau_u);
     let i_t = inertia(p, t);
@@ -700,7 +778,7 @@ pub fn outputs(p: &Params, t: f64, x: &[f64; NX], u: &Inputs) -> Outputs {
     let euler = euler_from_rotation(&e);
     let h_cmg = cmg_momentum(p.beta, p.j0, &delta);
     let c = cmg_jacobian(p.beta, &delta);
-    let delta_dot = clamp_rates(p.rate_max, &u.delta_dot_cmd);
+    let delta_dot = applied_rates(p, &u.delta_dot_cmd);
     let c_dd = mat34_vec(&c, &delta_dot);
     let tau_cmg = c_dd.map(|v| -p.j0 * v);
     let d = disturbance(p, t, &nu2);

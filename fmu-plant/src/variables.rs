@@ -4,7 +4,7 @@
 
 use fmu_runtime::vars::{Variability::Fixed, Variability::Tunable, Variable, index_of, numbered};
 
-use crate::physics::{DEFAULT_J0, DEFAULT_RATE_MAX};
+use crate::physics::{DEFAULT_DEAD_ZONE, DEFAULT_EFFECTIVENESS, DEFAULT_J0, DEFAULT_RATE_MAX, DEFAULT_STUCK};
 
 const RAD: Option<&str> = Some("rad");
 const RADS: Option<&str> = Some("rad/s");
@@ -27,14 +27,34 @@ const fn coef(name: &'static str, start: f64, description: &'static str) -> Vari
 
 const RAW: &[Variable] = &[
     // ---- inputs ----
-    Variable::input("delta_dot_cmd[1]", 0.0, RADS, "Gimbal rate command, gimbal 1 (clamped to +-rate_max)")
-        .display("deg/s"),
-    Variable::input("delta_dot_cmd[2]", 0.0, RADS, "Gimbal rate command, gimbal 2 (clamped to +-rate_max)")
-        .display("deg/s"),
-    Variable::input("delta_dot_cmd[3]", 0.0, RADS, "Gimbal rate command, gimbal 3 (clamped to +-rate_max)")
-        .display("deg/s"),
-    Variable::input("delta_dot_cmd[4]", 0.0, RADS, "Gimbal rate command, gimbal 4 (clamped to +-rate_max)")
-        .display("deg/s"),
+    Variable::input(
+        "delta_dot_cmd[1]",
+        0.0,
+        RADS,
+        "Gimbal rate command, gimbal 1 (dead zone, clamp to +-rate_max, effectiveness, stuck are applied)",
+    )
+    .display("deg/s"),
+    Variable::input(
+        "delta_dot_cmd[2]",
+        0.0,
+        RADS,
+        "Gimbal rate command, gimbal 2 (dead zone, clamp to +-rate_max, effectiveness, stuck are applied)",
+    )
+    .display("deg/s"),
+    Variable::input(
+        "delta_dot_cmd[3]",
+        0.0,
+        RADS,
+        "Gimbal rate command, gimbal 3 (dead zone, clamp to +-rate_max, effectiveness, stuck are applied)",
+    )
+    .display("deg/s"),
+    Variable::input(
+        "delta_dot_cmd[4]",
+        0.0,
+        RADS,
+        "Gimbal rate command, gimbal 4 (dead zone, clamp to +-rate_max, effectiveness, stuck are applied)",
+    )
+    .display("deg/s"),
     Variable::input("tau_u", 2.0, Some("N"), "Propeller thrust along body x"),
     Variable::input("d_ext[1]", 0.0, NM, "Extra external torque about body x, added to d(t)"),
     Variable::input("d_ext[2]", 0.0, NM, "Extra external torque about body y, added to d(t)"),
@@ -67,10 +87,18 @@ const RAW: &[Variable] = &[
     Variable::output("tau_cmg[1]", NM, "CMG torque on the vehicle -J0 C(delta) delta_dot, body x").depends_on(CMD),
     Variable::output("tau_cmg[2]", NM, "CMG torque on the vehicle -J0 C(delta) delta_dot, body y").depends_on(CMD),
     Variable::output("tau_cmg[3]", NM, "CMG torque on the vehicle -J0 C(delta) delta_dot, body z").depends_on(CMD),
-    Variable::output("delta_dot[1]", RADS, "Applied (clamped) gimbal rate 1").display("deg/s").depends_on(CMD),
-    Variable::output("delta_dot[2]", RADS, "Applied (clamped) gimbal rate 2").display("deg/s").depends_on(CMD),
-    Variable::output("delta_dot[3]", RADS, "Applied (clamped) gimbal rate 3").display("deg/s").depends_on(CMD),
-    Variable::output("delta_dot[4]", RADS, "Applied (clamped) gimbal rate 4").display("deg/s").depends_on(CMD),
+    Variable::output("delta_dot[1]", RADS, "Applied gimbal rate 1 (after dead zone, clamp, effectiveness, stuck)")
+        .display("deg/s")
+        .depends_on(CMD),
+    Variable::output("delta_dot[2]", RADS, "Applied gimbal rate 2 (after dead zone, clamp, effectiveness, stuck)")
+        .display("deg/s")
+        .depends_on(CMD),
+    Variable::output("delta_dot[3]", RADS, "Applied gimbal rate 3 (after dead zone, clamp, effectiveness, stuck)")
+        .display("deg/s")
+        .depends_on(CMD),
+    Variable::output("delta_dot[4]", RADS, "Applied gimbal rate 4 (after dead zone, clamp, effectiveness, stuck)")
+        .display("deg/s")
+        .depends_on(CMD),
     Variable::output("d[1]", NM, "Disturbance d(t) about body x (without d_ext)"),
     Variable::output("d[2]", NM, "Disturbance d(t) about body y (without d_ext)"),
     Variable::output("d[3]", NM, "Disturbance d(t) about body z (without d_ext)"),
@@ -187,6 +215,74 @@ const RAW: &[Variable] = &[
         "Longest internal RK4 step; each communication step is split into ceil(H/h_max) equal steps",
     )
     .range(Some(1e-7), Some(1.0)),
+    // ---- actuator faults (tunable, so a master can inject them mid-run; defaults: none).
+    // Applied in this order: dead zone, clamp to +-rate_max, effectiveness, stuck. Placed
+    // last so that the value references of the older variables do not move. ----
+    Variable::parameter(
+        "dead_zone",
+        Tunable,
+        DEFAULT_DEAD_ZONE,
+        RADS,
+        "Gimbal dead zone: |cmd| <= dead_zone gives no rate, larger commands give cmd - sign(cmd)*dead_zone",
+    )
+    .display("deg/s")
+    .range(Some(0.0), None),
+    Variable::parameter(
+        "effectiveness[1]",
+        Tunable,
+        DEFAULT_EFFECTIVENESS[0],
+        None,
+        "Gimbal-rate effectiveness, gimbal 1: applied rate = effectiveness * clamp(dead-zoned cmd)",
+    )
+    .range(Some(0.0), Some(1.0)),
+    Variable::parameter(
+        "effectiveness[2]",
+        Tunable,
+        DEFAULT_EFFECTIVENESS[1],
+        None,
+        "Gimbal-rate effectiveness, gimbal 2: applied rate = effectiveness * clamp(dead-zoned cmd)",
+    )
+    .range(Some(0.0), Some(1.0)),
+    Variable::parameter(
+        "effectiveness[3]",
+        Tunable,
+        DEFAULT_EFFECTIVENESS[2],
+        None,
+        "Gimbal-rate effectiveness, gimbal 3: applied rate = effectiveness * clamp(dead-zoned cmd)",
+    )
+    .range(Some(0.0), Some(1.0)),
+    Variable::parameter(
+        "effectiveness[4]",
+        Tunable,
+        DEFAULT_EFFECTIVENESS[3],
+        None,
+        "Gimbal-rate effectiveness, gimbal 4: applied rate = effectiveness * clamp(dead-zoned cmd)",
+    )
+    .range(Some(0.0), Some(1.0)),
+    Variable::bool_parameter(
+        "stuck[1]",
+        Tunable,
+        DEFAULT_STUCK[0],
+        "Gimbal 1 stuck: its applied rate is 0 whatever the command",
+    ),
+    Variable::bool_parameter(
+        "stuck[2]",
+        Tunable,
+        DEFAULT_STUCK[1],
+        "Gimbal 2 stuck: its applied rate is 0 whatever the command",
+    ),
+    Variable::bool_parameter(
+        "stuck[3]",
+        Tunable,
+        DEFAULT_STUCK[2],
+        "Gimbal 3 stuck: its applied rate is 0 whatever the command",
+    ),
+    Variable::bool_parameter(
+        "stuck[4]",
+        Tunable,
+        DEFAULT_STUCK[3],
+        "Gimbal 4 stuck: its applied rate is 0 whatever the command",
+    ),
 ];
 
 /// Number of variables.
@@ -231,6 +327,9 @@ pub const NU1_0: usize = at("nu1_0[1]");
 pub const NU2_0: usize = at("nu2_0[1]");
 pub const DELTA_0: usize = at("delta_0[1]");
 pub const H_MAX: usize = at("h_max");
+pub const DEAD_ZONE: usize = at("dead_zone");
+pub const EFFECTIVENESS: usize = at("effectiveness[1]");
+pub const STUCK: usize = at("stuck[1]");
 
 /// A named set of parameter values, applied over the start values.
 pub type ParameterSet = &'static [(&'static str, f64)];

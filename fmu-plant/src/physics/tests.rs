@@ -128,7 +128,8 @@ fn quaternion_norm_preserved() {
 /// 5.6, flipping `xi^x` in (4) gives 1.7.
 #[test]
 fn momentum_conserved_without_environment() {
-    let mut p = Params::preset_a().without_environment();
+    // J0 pinned at the 100 N m s the tolerances and measured drifts below were taken with.
+    let mut p = Params { j0: 100.0, ..Params::preset_a().without_environment() };
     p.a_i = [0.1, 0.2, 0.3];
     let mut x = state([0.1, -0.2, 0.3, 0.9], [0.5, 0.1, -0.2], [0.1, -0.2, 0.3], [0.1, -0.2, 0.3, 0.4]);
     let big_h = 0.01;
@@ -388,7 +389,8 @@ fn run_convergence(p: &Params, h_max: f64, t_end: f64) -> [f64; NX] {
 /// from 0.05 down it is pre-asymptotic, and h = 0.1 diverges). Accepted: 12..20.
 #[test]
 fn rk4_convergence_order() {
-    let mut p = Params::preset_a();
+    // J0 pinned at the 100 N m s the measured errors and ratios below were taken with.
+    let mut p = Params { j0: 100.0, ..Params::preset_a() };
     p.a_i = [0.1, 0.2, 0.3];
     let t_end = 3.0;
     let reference = run_convergence(&p, 0.1 / 1024.0, t_end);
@@ -471,7 +473,9 @@ fn substep_count_edge_cases() {
 /// matter).
 #[test]
 fn advance_matches_manual_substeps() {
-    let p = Params::preset_a().case2();
+    // J0 pinned at 100 N m s: with 300 the clamped 5 rad/s command on gimbal 4 spins the
+    // light roll axis up so fast that RK4 at 0.025 s diverges to NaN (and NaN != NaN).
+    let p = Params { j0: 100.0, ..Params::preset_a().case2() };
     let x0 = state([0.1, 0.2, -0.1, 0.95], [1.0, 0.05, 0.0], [0.1, 0.0, -0.1], [0.1, 0.2, 0.3, 0.4]);
     let u = gimbal_inputs([0.1, -0.2, 0.3, 5.0]);
     let (t, big_h, h_max) = (12.3, 0.1, 0.03);
@@ -640,4 +644,242 @@ fn presets() {
     assert_eq!((f1, f2), ([0.0; 3], [0.0; 3]));
     assert_eq!(disturbance(&v, 3.0, &[1.0; 3]), [0.0; 3]);
     assert_eq!(v.a_i, [0.1, 0.2, 0.3]);
+}
+
+// ---------------------------------------------------------------------------------------
+// 9. Actuator faults: dead zone, rate limit, effectiveness, stuck gimbal
+// ---------------------------------------------------------------------------------------
+
+/// Bit patterns of an array (so that `-0.0` and `+0.0` differ, and NaN equals NaN).
+fn bits4(a: &[f64; 4]) -> [u64; 4] {
+    a.map(f64::to_bits)
+}
+
+/// Commands that exercise every branch of the actuator model: signed zeros, tiny values,
+/// values on both sides of a 0.05 dead zone and of the 2 rad/s limit, infinities.
+const EDGE_CMDS: [f64; 16] =
+    [0.0, -0.0, 1e-300, -1e-300, 0.01, -0.049, 0.05, -0.05, 0.0501, -0.3, 1.0, 1.99, 2.0, -2.05, 3.0, f64::INFINITY];
+
+/// With the no-fault values every preset's applied rates are `clamp_rates` bit for bit,
+/// over the edge commands, NaN, -inf and 10^4 random commands in [-5, 5].
+#[test]
+fn no_fault_applied_rates_are_the_clamp_bitwise() {
+    let mut rng = Rng(7);
+    for p in [Params::preset_a(), Params::preset_b(), Params::preset_a().case2(), Params::default()] {
+        assert_eq!((p.dead_zone, p.effectiveness, p.stuck), (0.0, [1.0; 4], [false; 4]));
+        let mut cmds: Vec<[f64; 4]> = EDGE_CMDS.chunks(4).map(|c| [c[0], c[1], c[2], c[3]]).collect();
+        cmds.push([f64::NAN, f64::NEG_INFINITY, -0.0, 0.0]);
+        cmds.extend((0..10_000).map(|_| core::array::from_fn(|_| rng.uniform(-5.0, 5.0))));
+        for cmd in cmds {
+            assert_eq!(bits4(&applied_rates(&p, &cmd)), bits4(&clamp_rates(p.rate_max, &cmd)), "{cmd:?}");
+        }
+    }
+}
+
+/// FNV-1a hash of the bits of every state and plotted output after every communication
+/// step of a 10 s run: Case 2 (time-varying inertia, sign disturbance), thrust, external
+/// torque, and gimbal commands with signed zeros, tiny values and peaks beyond rate_max.
+fn trajectory_hash(p: &Params) -> u64 {
+    let mut x = state([0.1, -0.2, 0.3, 0.9], [0.5, 0.1, -0.2], [0.1, -0.2, 0.3], [0.1, -0.2, 0.3, 0.4]);
+    let mut hash = 0xcbf2_9ce4_8422_2325_u64;
+    let mut eat = |v: f64| {
+        for b in v.to_bits().to_le_bytes() {
+            hash = (hash ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    };
+    let big_h = 0.01;
+    for k in 0..1000 {
+        let t = k as f64 * big_h;
+        let cmd = match k % 5 {
+            0 => [0.0, -0.0, 1e-3, -1e-3],
+            _ => [
+                2.5 * libm::sin(0.9 * t),
+                -0.04 * libm::cos(0.3 * t),
+                0.6 * libm::sin(2.1 * t),
+                -3.0 * libm::cos(0.05 * t),
+            ],
+        };
+        let u = Inputs { delta_dot_cmd: cmd, tau_u: 2.0, d_ext: [0.1, -0.2, 0.05] };
+        advance(p, t, &mut x, &u, big_h, 1e-3);
+        let o = outputs(p, t + big_h, &x, &u);
+        let plotted =
+            o.euler.iter().chain(&o.h_cmg).chain(&o.tau_cmg).chain(&o.delta_dot).chain(&o.d).chain(&o.l_earth);
+        for v in x.iter().chain(plotted) {
+            eat(*v);
+        }
+        eat(o.sing_measure);
+    }
+    hash
+}
+
+/// The defaults give the same trajectory as the code before the fault model existed, to
+/// the bit: the golden hash was recorded with the physics of commit dc3f5ce (where
+/// `delta' = clamp_rates(rate_max, cmd)`), in release and debug builds alike (`libm` and
+/// exact IEEE arithmetic only, no FMA contraction in Rust), for preset A + Case 2 with the
+/// CMG constants of that time pinned here (J0 = 100 N m s, rate_max = 2 rad/s), so that
+/// re-sizing the defaults does not touch this test. A deliberate change of the physics
+/// changes the hash; re-record it then (print `trajectory_hash`), after checking that the
+/// change was meant. A fault that is set must change it.
+#[test]
+fn no_fault_trajectory_is_bit_identical_to_before_the_fault_model() {
+    const GOLDEN: u64 = 0xe3fd_4b02_1861_88ad;
+    let p = Params { j0: 100.0, rate_max: 2.0, ..Params::preset_a().case2() };
+    assert_eq!((p.dead_zone, p.effectiveness, p.stuck), (DEFAULT_DEAD_ZONE, DEFAULT_EFFECTIVENESS, DEFAULT_STUCK));
+    assert_eq!(trajectory_hash(&p), GOLDEN);
+    // Explicit no-fault values are the defaults; an active fault is seen by the hash.
+    let explicit = Params { dead_zone: 0.0, effectiveness: [1.0; 4], stuck: [false; 4], ..p };
+    assert_eq!(trajectory_hash(&explicit), GOLDEN);
+    assert_ne!(trajectory_hash(&Params { dead_zone: 1e-3, ..p }), GOLDEN);
+    assert_ne!(trajectory_hash(&Params { effectiveness: [1.0, 1.0, 0.999, 1.0], ..p }), GOLDEN);
+    assert_ne!(trajectory_hash(&Params { stuck: [false, false, false, true], ..p }), GOLDEN);
+}
+
+/// The dead zone against its closed form: `|cmd| <= dz` gives a (signed) zero, beyond it
+/// exactly `cmd - sign(cmd) dz` (the same single subtraction, so bitwise), continuous at
+/// the band's edge; a negative `dead_zone` acts as its magnitude; NaN propagates.
+#[test]
+fn dead_zone_closed_form() {
+    let dz = 0.05;
+    let out = apply_dead_zone(dz, &[0.03, -0.049_999, 0.05, -0.05]);
+    assert_eq!(bits4(&out), bits4(&[0.0, -0.0, 0.0, -0.0]));
+    let cmd = [0.3, -0.3, 0.050_000_1, -1.7];
+    assert_eq!(bits4(&apply_dead_zone(dz, &cmd)), bits4(&[0.3 - dz, -0.3 + dz, 0.050_000_1 - dz, -1.7 + dz]));
+    assert_eq!(apply_dead_zone(-dz, &cmd), apply_dead_zone(dz, &cmd));
+    // continuity at the edge: just outside the band the output is just above 0
+    let edge = apply_dead_zone(dz, &[dz * (1.0 + 1e-12), 0.0, 0.0, 0.0])[0];
+    assert!(edge > 0.0 && edge < 1e-13, "{edge:e}");
+    // infinite commands stay infinite (the clamp limits them), NaN propagates
+    let odd = apply_dead_zone(dz, &[f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 0.0]);
+    assert_eq!(&odd[..2], &[f64::INFINITY, f64::NEG_INFINITY]);
+    assert!(odd[2].is_nan());
+    assert!(apply_dead_zone(f64::NAN, &[1.0; 4]).iter().all(|v| v.is_nan()));
+
+    // Through the whole actuator model and the integrator: gimbals 1 and 2 are commanded
+    // inside the band and do not move at all; gimbals 3 and 4 move at cmd -+ dz.
+    let p = Params { dead_zone: dz, ..Params::preset_a() };
+    let u = gimbal_inputs([0.04, -0.05, 0.8, -0.25]);
+    let want = [0.0, -0.0, 0.8 - dz, -0.25 + dz];
+    assert_eq!(bits4(&applied_rates(&p, &u.delta_dot_cmd)), bits4(&want));
+    let x0 = state([0.0, 0.0, 0.0, 1.0], [0.0; 3], [0.0; 3], [0.1, -0.2, 0.0, 0.0]);
+    let mut x = x0;
+    let big_h = 0.01;
+    for k in 0..100 {
+        advance(&p, k as f64 * big_h, &mut x, &u, big_h, 1e-3);
+    }
+    assert_eq!(x[I_DELTA].to_bits(), x0[I_DELTA].to_bits());
+    assert_eq!(x[I_DELTA + 1].to_bits(), x0[I_DELTA + 1].to_bits());
+    // 1000 RK4 increments of (h/6)(6 r): relative rounding <= ~1000 ulp; bound 1e-12.
+    for j in 2..4 {
+        let got = x[I_DELTA + j];
+        assert!((got - want[j] * 1.0).abs() < 1e-12, "delta[{j}] = {got}, expected {}", want[j]);
+    }
+    let o = outputs(&p, 1.0, &x, &u);
+    assert_eq!(bits4(&o.delta_dot), bits4(&want));
+}
+
+/// Order of operations: dead zone, then clamp, then effectiveness, then stuck. With
+/// dz = 0.5, rate_max = 2, effectiveness 0.5 and cmd = 3: dz -> 2.5, clamp -> 2,
+/// effectiveness -> 1 (clamp first would give 0.75; effectiveness before the clamp would
+/// give min(1.25, 2) = 1.25). Every value is exact in binary, so the check is bitwise.
+#[test]
+fn fault_order_of_operations() {
+    let p =
+        Params { dead_zone: 0.5, effectiveness: [0.5; 4], stuck: [false, false, false, true], ..Params::preset_a() };
+    assert_eq!(p.rate_max, 2.0);
+    assert_eq!(applied_rates(&p, &[3.0, -3.0, 1.5, 3.0]), [1.0, -1.0, 0.5, 0.0]);
+    // a stuck gimbal gives 0 whatever the command, even a non-finite one
+    let s = Params { stuck: [true; 4], ..Params::preset_a() };
+    assert_eq!(bits4(&applied_rates(&s, &[f64::NAN, f64::INFINITY, -3.0, -0.0])), [0; 4]);
+    // effectiveness bounds the applied rate by e * rate_max
+    let e = Params { effectiveness: [0.25, 0.0, 1.0, 0.75], ..Params::preset_a() };
+    assert_eq!(applied_rates(&e, &[100.0, -100.0, -100.0, -0.4]), [0.5, -0.0, -2.0, -0.75 * 0.4]);
+}
+
+/// A stuck gimbal's angle stays constant to the bit while the others move at their
+/// (clamped) commanded rates, the outputs report the applied rates, and tau_cmg is built
+/// from them. The fault is injected mid-run (tunable parameter): before it the gimbal
+/// moves, after it it freezes at the angle it had reached.
+#[test]
+fn stuck_gimbal_freezes_its_angle() {
+    let p0 = Params::preset_a().case2();
+    let p1 = Params { stuck: [false, true, false, false], ..p0 };
+    let mut x = state([0.1, 0.0, 0.2, 0.97], [0.5, 0.0, 0.0], [0.05, -0.02, 0.1], [0.1, 0.2, -0.3, 0.4]);
+    let big_h = 0.01;
+    let cmd_at = |t: f64| [0.3 * libm::sin(t), 0.7 + 0.2 * libm::cos(3.0 * t), 5.0, -0.2];
+    let mut frozen = None;
+    for k in 0..300 {
+        let t = k as f64 * big_h;
+        let p = if k < 100 { p0 } else { p1 };
+        let u = Inputs { delta_dot_cmd: cmd_at(t), tau_u: 2.0, d_ext: [0.0; 3] };
+        let before = x;
+        advance(&p, t, &mut x, &u, big_h, 1e-3);
+        assert!(x.iter().all(|v| v.is_finite()));
+        if k < 100 {
+            assert!(x[I_DELTA + 1] > before[I_DELTA + 1], "gimbal 2 moves before the fault");
+        } else {
+            let f = *frozen.get_or_insert(before[I_DELTA + 1]);
+            assert_eq!(x[I_DELTA + 1].to_bits(), f.to_bits(), "gimbal 2 moved while stuck (step {k})");
+            assert!(x[I_DELTA + 2] > before[I_DELTA + 2] && x[I_DELTA + 3] < before[I_DELTA + 3]);
+            let o = outputs(&p, t + big_h, &x, &u);
+            let applied = clamp_rates(p.rate_max, &u.delta_dot_cmd);
+            assert_eq!(o.delta_dot, [applied[0], 0.0, 2.0, -0.2]);
+            let delta = [x[I_DELTA], x[I_DELTA + 1], x[I_DELTA + 2], x[I_DELTA + 3]];
+            let c = cmg_jacobian(p.beta, &delta);
+            let cd = mat34_vec(&c, &o.delta_dot);
+            assert_eq!(o.tau_cmg, cd.map(|v| -p.j0 * v));
+            // the stuck gimbal contributes nothing: same torque as with its command zeroed
+            let mut zeroed = u;
+            zeroed.delta_dot_cmd[1] = 0.0;
+            assert_eq!(o.tau_cmg, outputs(&p0, t + big_h, &x, &zeroed).tau_cmg);
+        }
+    }
+    // gimbal 3 ran at the clamp, 5 -> rate_max, for the whole 3 s: 3 rad (to rounding)
+    assert!((x[I_DELTA + 2] - (-0.3 + 2.0 * 3.0)).abs() < 1e-12);
+}
+
+/// Effectiveness 0.5 halves the gimbal angle increment exactly. The gimbal angles are
+/// pure integrators of the held applied rate (delta' does not depend on the state), and
+/// round-to-nearest commutes with scaling by a power of two (no overflow or underflow
+/// here), so from delta(0) = 0 every RK4 stage, sum and update of the half-rate run is
+/// exactly half of the full-rate one: bitwise, over any number of steps, for a constant
+/// and also for a piecewise-constant command (rate-limited entries included).
+#[test]
+fn half_effectiveness_halves_the_gimbal_angle_exactly() {
+    let full = Params::preset_a();
+    let half = Params { effectiveness: [0.5; 4], ..full };
+    let x0 = state([0.0, 0.0, 0.0, 1.0], [0.0; 3], [0.0; 3], [0.0; 4]);
+    let big_h = 0.01;
+    let (mut xf, mut xh) = (x0, x0);
+    let constant = [0.3, -0.7, 1.3, -4.0]; // the last beyond rate_max
+    for k in 0..500 {
+        let t = k as f64 * big_h;
+        let mut cmd = constant;
+        if k >= 250 {
+            cmd[2] = 1.9 * libm::sin(2.0 * t); // piecewise constant from here on
+        }
+        let u = gimbal_inputs(cmd);
+        advance(&full, t, &mut xf, &u, big_h, 1e-3);
+        advance(&half, t, &mut xh, &u, big_h, 1e-3);
+        for j in 0..4 {
+            assert_eq!(xh[I_DELTA + j].to_bits(), (0.5 * xf[I_DELTA + j]).to_bits(), "gimbal {j} at step {k}");
+        }
+        if k == 249 {
+            // constant command for 2.5 s: delta = rate * 2.5 (to rounding), halved
+            for (j, r) in clamp_rates(2.0, &constant).iter().enumerate() {
+                assert!((xh[I_DELTA + j] - 0.5 * r * 2.5).abs() < 1e-12, "gimbal {j}: {}", xh[I_DELTA + j]);
+            }
+        }
+    }
+    // effectiveness 0 on one gimbal: it never moves; the others are as in the full run
+    let dead = Params { effectiveness: [1.0, 0.0, 1.0, 1.0], ..full };
+    let u = gimbal_inputs(constant);
+    let mut xd = x0;
+    let mut xf = x0;
+    for k in 0..100 {
+        advance(&dead, k as f64 * big_h, &mut xd, &u, big_h, 1e-3);
+        advance(&full, k as f64 * big_h, &mut xf, &u, big_h, 1e-3);
+    }
+    assert_eq!(xd[I_DELTA + 1], 0.0);
+    assert_eq!(xd[I_DELTA], xf[I_DELTA]);
+    assert_eq!(xd[I_DELTA + 2..I_DELTA + 4], xf[I_DELTA + 2..I_DELTA + 4]);
 }
