@@ -75,7 +75,7 @@ fn run(c: fmi2Component, k0: usize, n: usize) -> Vec<u64> {
         let s = k as f64;
         // A slowly turning measured attitude, rates, velocities and gimbal angles.
         let a = 0.01 * s;
-        let (co, sn) = ((0.5 * a).cos(), (0.5 * a).sin());
+        let (co, sn) = (libm::cos(0.5 * a), libm::sin(0.5 * a));
         let u = [
             0.6 * sn,
             0.3 * sn,
@@ -87,7 +87,7 @@ fn run(c: fmi2Component, k0: usize, n: usize) -> Vec<u64> {
             0.01,
             -0.02,
             0.03,
-            0.2 * (0.1 * s).sin(),
+            0.2 * libm::sin(0.1 * s),
             -0.1,
             0.15,
             0.05,

@@ -72,7 +72,8 @@ fn run(c: fmi2Component, k0: usize, n: usize) -> Vec<u64> {
     let mut y = vec![0.0; vrs.len()];
     for k in k0..k0 + n {
         let s = k as f64;
-        let u = [0.3 * (0.2 * s).sin(), -0.2 * (0.13 * s).cos(), 0.1, -0.25 * (0.07 * s).sin(), 5.0, 0.5, -0.3];
+        let u =
+            [0.3 * libm::sin(0.2 * s), -0.2 * libm::cos(0.13 * s), 0.1, -0.25 * libm::sin(0.07 * s), 5.0, 0.5, -0.3];
         // SAFETY: a live component; arrays of the lengths passed.
         unsafe {
             assert_eq!(fmi2SetReal(c, inputs.as_ptr(), inputs.len(), u.as_ptr()), OK);

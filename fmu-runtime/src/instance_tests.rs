@@ -49,7 +49,7 @@ impl Model for Toy {
     fn do_step(&mut self, values: &[f64], _t: f64, h: f64) -> Result<(), String> {
         let (k, u) = (values[K as usize], values[U as usize]);
         // Exact solution of x' = -k x + u over h (k > 0), or x + u h for k = 0.
-        self.x[0] = if k > 0.0 { u / k + (self.x[0] - u / k) * (-k * h).exp() } else { self.x[0] + u * h };
+        self.x[0] = if k > 0.0 { u / k + (self.x[0] - u / k) * libm::exp(-k * h) } else { self.x[0] + u * h };
         Ok(())
     }
     fn outputs(&self, values: &mut [f64], _t: f64) {
@@ -202,7 +202,7 @@ fn steps_follow_the_closed_form_and_outputs_describe_t_plus_h() {
     assert_eq!(i.get_real(&[X, Y], &mut out), Status::Ok);
     // x(t) = u/k + (x0 - u/k) e^{-k t} with t = 1 s; the exact step composes to it up to
     // rounding (10 products of exponentials: a few ulp).
-    let exact = 0.25 + (2.0 - 0.25) * (-2.0f64).exp();
+    let exact = 0.25 + (2.0 - 0.25) * libm::exp(-2.0);
     assert!((out[0] - exact).abs() < 1e-14, "{} vs {exact}", out[0]);
     assert_eq!(out[1], out[0] + 0.5);
     assert_eq!(i.get_real_status(StatusKind::LastSuccessfulTime), Ok(2.0));

@@ -141,7 +141,7 @@ fn initialized<M: Model>() -> (Instance<M>, Log) {
 }
 
 fn input(k: usize) -> f64 {
-    (0.37 * k as f64).sin() + 0.25 * (1.3 * k as f64).cos()
+    libm::sin(0.37 * k as f64) + 0.25 * libm::cos(1.3 * k as f64)
 }
 
 /// Steps `k0..k0 + n` with the input sequence; returns the bits of every output after each
