@@ -1,6 +1,7 @@
 //! Deterministic zip archives, and the content of an `.fmu`.
 
 use crate::docs;
+use crate::reference::{self, Extras};
 use crate::spec::FmuSpec;
 use std::io::{Cursor, Write};
 use zip::write::SimpleFileOptions;
@@ -96,7 +97,35 @@ pub fn fmu_entries(spec: &FmuSpec, platform: &str, ext: &str, library: Vec<u8>) 
     ]
 }
 
+/// [`fmu_entries`] plus what `extras` (from `reference/`, see [`crate::reference`]) adds:
+/// the FMI-LS-REF files, the plot and the richer documentation page.
+pub fn fmu_entries_with(
+    spec: &FmuSpec,
+    platform: &str,
+    ext: &str,
+    library: Vec<u8>,
+    extras: &Extras,
+) -> Result<Vec<Entry>, String> {
+    let mut entries = fmu_entries(spec, platform, ext, library);
+    for e in entries.iter_mut().filter(|e| e.name == "documentation/index.html") {
+        e.data = docs::index_html_with(spec, &[platform], extras).into_bytes();
+    }
+    entries.extend(reference::entries(spec, extras)?);
+    Ok(entries)
+}
+
 /// The bytes of the `.fmu` for `spec` (see [`fmu_entries`]).
 pub fn fmu_archive(spec: &FmuSpec, platform: &str, ext: &str, library: Vec<u8>) -> Result<Vec<u8>, String> {
     zip_deterministic(fmu_entries(spec, platform, ext, library))
+}
+
+/// The bytes of the `.fmu` for `spec` with `extras` (see [`fmu_entries_with`]).
+pub fn fmu_archive_with(
+    spec: &FmuSpec,
+    platform: &str,
+    ext: &str,
+    library: Vec<u8>,
+    extras: &Extras,
+) -> Result<Vec<u8>, String> {
+    zip_deterministic(fmu_entries_with(spec, platform, ext, library, extras)?)
 }

@@ -4,9 +4,12 @@
 //! checks that they export only the FMI 2.0 functions, and writes one deterministic
 //! archive per [`FmuSpec`] to `target/fmu/<ModelIdentifier>.fmu` holding
 //! `modelDescription.xml`, `binaries/<platform>/<ModelIdentifier>.<ext>` and
-//! `documentation/index.html`. It then writes the system files of the paper's two cases
+//! `documentation/index.html` (plus, when `reference/` holds them, the FMI-LS-REF reference
+//! result in `extra/org.fmi-standard.fmi-ls-ref/` and its plot, see [`reference`]). It then writes the system files of the paper's two cases
 //! ([`cases::CASES`]) beside them: `cases/<Case>.json`, `parameters/*.ssv|json`,
-//! `<Case>.ssp` and `<Case>/OspSystemStructure.xml` (see [`systems`] and `docs/SYSTEMS.md`).
+//! `<Case>.ssp`, `<Case>/OspSystemStructure.xml` and the OSP-IS
+//! `<modelName>_OspModelDescription.xml` (see [`systems`], [`osp`], `docs/SYSTEMS.md` and
+//! `docs/CROSS-TOOL.md`).
 //!
 //! `cargo run --release -p packaging -- --update-model-descriptions` also rewrites the
 //! checked-in copies `modelDescription/<ModelIdentifier>.xml`, which a test compares with
@@ -16,7 +19,9 @@ pub mod archive;
 pub mod cargo;
 pub mod cases;
 pub mod docs;
+pub mod osp;
 pub mod params;
+pub mod reference;
 pub mod spec;
 pub mod symbols;
 pub mod systems;
@@ -88,7 +93,17 @@ pub fn package(ws: &Workspace, specs: &[FmuSpec]) -> Result<Vec<PathBuf>, String
         let lib_path = &libs[spec.lib_name];
         let lib = fs::read(lib_path).map_err(|e| format!("read {}: {e}", lib_path.display()))?;
         symbols::check_library(&lib).map_err(|e| format!("{} ({}): {e}", spec.model_identifier, lib_path.display()))?;
-        let fmu = archive::fmu_archive(spec, platform, ext, lib)?;
+        let extras = reference::load(&ws.root, spec)?;
+        if extras.reference.is_none() {
+            eprintln!(
+                "packaging: note: no {}/{}_ref.csv; {} is packaged without a reference result \
+                 (python scripts/cross_check.py --rebaseline writes it)",
+                reference::rel_dir(spec),
+                spec.model_identifier,
+                spec.model_identifier
+            );
+        }
+        let fmu = archive::fmu_archive_with(spec, platform, ext, lib, &extras)?;
         let path = ws.fmu_dir().join(format!("{}.fmu", spec.model_identifier));
         write_atomically(&path, &fmu)?;
         written.push(path);

@@ -9,7 +9,9 @@
 //! parameters/<ModelIdentifier>_<Set>.ssv    ssv:ParameterSet with bare variable names
 //! parameters/<ModelIdentifier>_<Set>.json   {name: value}
 //! <Case>.ssp                                SystemStructure.ssd + resources/
-//! <Case>/OspSystemStructure.xml             simulators' source="../<ModelIdentifier>.fmu"
+//! <Case>/OspSystemStructure.xml             simulators' source="../<ModelIdentifier>.fmu",
+//!                                           VariableGroupConnections of the OSP groups
+//! <modelName>_OspModelDescription.xml       OSP-IS typed variable groups (crate::osp)
 //! ```
 //!
 //! The SSP archive holds `resources/<ModelIdentifier>.fmu`, the component parameter sets
@@ -20,6 +22,7 @@
 
 use crate::archive::{self, Entry as ZipEntry};
 use crate::cases::{self, CASES, CaseSpec, Override, PLANT_PRESETS, ParameterSet, START_TIME};
+use crate::osp;
 use crate::params::{self, Entry, NS_SSC, NS_SSV, json_num, json_str, json_values};
 use crate::spec::FmuSpec;
 use crate::xmlw::XmlWriter;
@@ -432,7 +435,16 @@ impl System {
         }
         w.close("Simulators");
         w.open("Connections", &[]);
-        for c in connections() {
+        // The typed groups of the OSP model descriptions beside the FMUs (crate::osp), element
+        // by element; any connection no group pair covers stays a VariableConnection.
+        let (grouped, rest) = self.group_connections();
+        for ((from, fg), (to, tg)) in grouped {
+            w.open("VariableGroupConnection", &[]);
+            w.empty("VariableGroup", &[("simulator", from), ("name", fg)]);
+            w.empty("VariableGroup", &[("simulator", to), ("name", tg)]);
+            w.close("VariableGroupConnection");
+        }
+        for c in rest {
             w.open("VariableConnection", &[]);
             w.empty("Variable", &[("simulator", c.start_element), ("name", &c.start_connector)]);
             w.empty("Variable", &[("simulator", c.end_element), ("name", &c.end_connector)]);
@@ -441,6 +453,45 @@ impl System {
         w.close("Connections");
         w.close("OspSystemStructure");
         w.finish()
+    }
+}
+
+impl System {
+    /// The group connections of [`osp::GROUP_CONNECTIONS`] whose element pairs are all
+    /// connections of [`connections`], and the connections they do not cover.
+    pub fn group_connections(&self) -> (Vec<(osp::GroupEnd, osp::GroupEnd)>, Vec<Connection>) {
+        let mut rest = connections();
+        let mut grouped = Vec::new();
+        let id = |sim: &str| self.component(sim).map(|c| c.fmu.model_identifier);
+        for &((from, fg), (to, tg)) in osp::GROUP_CONNECTIONS {
+            let (Some(a), Some(b)) = (id(from).and_then(|m| osp::group(m, fg)), id(to).and_then(|m| osp::group(m, tg)))
+            else {
+                continue;
+            };
+            let (va, vb) = (a.variables(), b.variables());
+            let pairs: Vec<usize> = va
+                .iter()
+                .zip(&vb)
+                .filter_map(|(x, y)| {
+                    rest.iter().position(|c| {
+                        c.start_element == from
+                            && c.start_connector == *x
+                            && c.end_element == to
+                            && c.end_connector == *y
+                    })
+                })
+                .collect();
+            if va.len() != vb.len() || pairs.len() != va.len() {
+                continue;
+            }
+            let mut idx = pairs;
+            idx.sort_unstable();
+            for i in idx.into_iter().rev() {
+                rest.remove(i);
+            }
+            grouped.push(((from, fg), (to, tg)));
+        }
+        (grouped, rest)
     }
 }
 
@@ -476,6 +527,11 @@ pub fn system_files(specs: &[FmuSpec], fmus: &BTreeMap<String, Vec<u8>>) -> Resu
             }
         }
         systems.push(system);
+    }
+    for spec in specs {
+        if let Some(xml) = osp::model_description(spec)? {
+            files.push((osp::file_name(spec), xml.into_bytes()));
+        }
     }
     for system in &systems {
         let name = system.case.name;

@@ -6,7 +6,7 @@ use ftceso_smc_controller::Controller;
 use packaging::cases::{self, CASES, CaseSpec, Override};
 use packaging::systems::{self, CONTROLLER, PLANT, System};
 use packaging::xmlw::XmlWriter;
-use packaging::{FmuSpec, Workspace, fmu_specs, params};
+use packaging::{FmuSpec, Workspace, fmu_specs, osp, params};
 use roxmltree::{Document, Node};
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::{Cursor, Read};
@@ -530,23 +530,82 @@ fn osp_system_structure() {
         }
         assert_eq!(md.keys().map(String::as_str).collect::<Vec<_>>(), [CONTROLLER, PLANT]);
 
+        // Group connections (OSP-IS groups of the model descriptions beside the FMUs),
+        // element by element exactly the connections of the system, in order.
         let conns = elements(kids[5]);
-        assert_eq!(conns.len(), systems::connections().len());
-        for (c, want) in conns.iter().zip(systems::connections()) {
-            assert_eq!(c.tag_name().name(), "VariableConnection");
+        let mut expanded = Vec::new();
+        for c in &conns {
+            assert_eq!(c.tag_name().name(), "VariableGroupConnection");
             let ends = elements(*c);
-            assert_eq!(names(&ends), ["Variable", "Variable"]);
+            assert_eq!(names(&ends), ["VariableGroup", "VariableGroup"]);
+            let sim = |n: Node| n.attribute("simulator").unwrap().to_owned();
             let (a, b) = (ends[0], ends[1]);
-            assert_eq!(
-                (a.attribute("simulator").unwrap(), a.attribute("name").unwrap()),
-                (want.start_element, want.start_connector.as_str())
-            );
-            assert_eq!(
-                (b.attribute("simulator").unwrap(), b.attribute("name").unwrap()),
-                (want.end_element, want.end_connector.as_str())
-            );
-            assert_eq!(md[want.start_element][&want.start_connector].causality, "output");
-            assert_eq!(md[want.end_element][&want.end_connector].causality, "input");
+            let ga = osp::group(component_spec(&sim(a)).model_identifier, a.attribute("name").unwrap()).unwrap();
+            let gb = osp::group(component_spec(&sim(b)).model_identifier, b.attribute("name").unwrap()).unwrap();
+            assert_eq!(ga.variables().len(), gb.variables().len());
+            for (x, y) in ga.variables().into_iter().zip(gb.variables()) {
+                assert_eq!(md[&sim(a)][&x].causality, "output", "{x}");
+                assert_eq!(md[&sim(b)][&y].causality, "input", "{y}");
+                assert_eq!(md[&sim(a)][&x].unit, md[&sim(b)][&y].unit, "{x} -> {y}");
+                expanded.push((sim(a), x, sim(b), y));
+            }
+        }
+        let mut want: Vec<(String, String, String, String)> = systems::connections()
+            .into_iter()
+            .map(|c| (c.start_element.to_owned(), c.start_connector, c.end_element.to_owned(), c.end_connector))
+            .collect();
+        want.sort();
+        expanded.sort();
+        assert_eq!(expanded, want, "{}: the groups cover every connection once", case.name);
+        assert!(s.group_connections().1.is_empty());
+    }
+}
+
+/// The OSP-IS model descriptions: schema element order, units declared, one causality and
+/// unit per group, quantity groups with at most three variables and x/y/z axes.
+#[test]
+fn osp_model_descriptions() {
+    const NS: &str = osp::NS_OSP_MD;
+    for spec in specs() {
+        let xml = osp::model_description(&spec).unwrap().expect("both FMUs have groups");
+        assert_eq!(osp::file_name(&spec), format!("{}_OspModelDescription.xml", spec.model_identifier));
+        let doc = Document::parse(&xml).unwrap();
+        let root = doc.root_element();
+        assert!(root.has_tag_name((NS, "OspModelDescription")));
+        assert_eq!(root.attribute("version"), Some("1.0"));
+        let kids = elements(root);
+        assert_eq!(names(&kids), ["UnitDefinitions", "VariableGroups"]);
+        let units: BTreeSet<&str> = elements(kids[0]).iter().map(|u| u.attribute("name").unwrap()).collect();
+        let vars = md_vars(&spec);
+        let groups = elements(kids[1]);
+        let order: Vec<usize> = groups
+            .iter()
+            .map(|g| osp::KIND_ORDER.iter().position(|k| *k == g.tag_name().name()).expect("known kind"))
+            .collect();
+        let mut sorted = order.clone();
+        sorted.sort();
+        assert_eq!(order, sorted, "{}: groups in the schema's order", spec.model_identifier);
+        for g in groups {
+            let kind = g.tag_name().name();
+            let vs = elements(g);
+            assert!(!vs.is_empty());
+            if kind != "Generic" {
+                assert!(vs.len() <= 3, "{kind} holds at most three variables");
+            }
+            let first = &vars[vs[0].attribute("ref").unwrap()];
+            for (i, v) in vs.iter().enumerate() {
+                assert_eq!(v.tag_name().name(), "Variable");
+                let mv = &vars[v.attribute("ref").unwrap()];
+                assert_eq!((mv.causality.as_str(), mv.ty.as_str()), (first.causality.as_str(), "Real"));
+                assert_eq!(mv.unit.as_deref(), v.attribute("unit"));
+                assert_eq!(mv.unit, first.unit);
+                if let Some(u) = v.attribute("unit") {
+                    assert!(units.contains(u), "unit {u} declared");
+                }
+                if kind != "Generic" {
+                    assert_eq!(v.attribute("axis"), Some(["x", "y", "z"][i]));
+                }
+            }
         }
     }
 }
@@ -590,6 +649,8 @@ fn write_systems_writes_every_file_beside_the_fmus() {
         "Case2.ssp",
         "Case1/OspSystemStructure.xml",
         "Case2/OspSystemStructure.xml",
+        "AuvCmgPlant_OspModelDescription.xml",
+        "FtcesoSmcController_OspModelDescription.xml",
     ]
     .into_iter()
     .map(str::to_owned)

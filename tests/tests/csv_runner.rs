@@ -1,6 +1,9 @@
 //! `run_plant_csv` (the Rust reference for the Python fmpy comparison) against the same run
 //! made in-process through the `fmi` crate.
 
+// Test inputs only: the FMUs' own code uses libm (clippy.toml).
+#![allow(clippy::disallowed_methods)]
+
 use std::path::PathBuf;
 use std::process::Command;
 

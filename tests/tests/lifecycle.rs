@@ -1,6 +1,9 @@
 //! The plant's full life cycle through the `fmi` crate, on the packaged FMU
 //! (`target/fmu/AuvCmgPlant.fmu`; `cargo run --release -p packaging` writes it).
 
+// Test inputs only: the FMUs' own code uses libm (clippy.toml).
+#![allow(clippy::disallowed_methods)]
+
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiInstance;
 use integration_tests::sim::{self, Experiment, Fmu, Trajectory, no_inputs, time_at};

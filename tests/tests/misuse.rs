@@ -7,6 +7,9 @@
 //! `%` other than `%%` in the format string. The rest (NULL pointers, wrong GUID, Model
 //! Exchange calls, ...) only exist on the raw ABI.
 
+// Test inputs only: the FMUs' own code uses libm (clippy.toml).
+#![allow(clippy::disallowed_methods)]
+
 use std::ffi::{CStr, CString, c_char};
 
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};

@@ -2,6 +2,9 @@
 //! every run gives, to the bit, what the same run gives alone (no process-global state,
 //! FMU-LESSONS §1.5).
 
+// Test inputs only: the FMUs' own code uses libm (clippy.toml).
+#![allow(clippy::disallowed_methods)]
+
 use std::sync::Barrier;
 
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};

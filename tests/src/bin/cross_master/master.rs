@@ -1,0 +1,533 @@
+//! A fixed-step co-simulation master for the closed loop of the two packaged FMUs, on the
+//! `fmi` crate: the Rust master of the cross-tool regression (`docs/CROSS-TOOL.md`).
+//!
+//! Shared by the `cross_master` binary (run by `scripts/cross_check.py`) and by
+//! `tests/tests/cross_master.rs` (which includes this file with `#[path]`).
+//!
+//! Three exchange schemes, each the one of another master, so that each pair can be
+//! compared bit for bit:
+//!
+//! - [`Scheme::GaussSeidel`], `scripts/closed_loop.py`: at `t_i` the controller gets the
+//!   plant's outputs at `t_i`, then the plant gets the controller's command, which the
+//!   controller computes from those inputs (direct feedthrough); then both step. No delay.
+//! - [`Scheme::Jacobi`], libcosim's `fixedStep` and the FMUContainer's parallel mode: both
+//!   FMUs step, then all outputs are read and only then written to the inputs; the plant's
+//!   command at `t_i` was computed from the plant's outputs at `t_{i-1}` (one-step delay).
+//! - [`Scheme::SequentialPlantFirst`], the FMUContainer's sequential mode with the plant
+//!   first: the plant steps with the command it has, then the controller gets the plant's
+//!   new outputs and steps with them held over the step it has just been given.
+//!
+//! Initialization is the same for all three: parameters before Initialization Mode, then
+//! in Initialization Mode the controller gets the plant's outputs and the plant gets the
+//! controller's command, and once more after both left Initialization Mode.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi2::{Fmi2Error, Fmi2Res};
+use integration_tests::sim::{Fmu, fmt_g17, time_at};
+
+/// Plant outputs wired to the controller inputs of the same names (docs/SYSTEMS.md).
+pub const PLANT_TO_CONTROLLER: &[(&str, usize)] = &[("q", 4), ("nu1", 3), ("nu2", 3), ("delta", 4)];
+/// Controller outputs wired to the plant inputs of the same names.
+pub const CONTROLLER_TO_PLANT: &[(&str, usize)] = &[("delta_dot_cmd", 4)];
+
+/// The columns every master of `scripts/cross_check.py` writes (when it can: fmpy's
+/// `simulate_ssp` records only the connectors): `plant.<name>` and `controller.<name>`.
+pub const DEFAULT_COLUMNS: &[(&str, &str, usize)] = &[
+    ("plant", "q", 4),
+    ("plant", "nu1", 3),
+    ("plant", "nu2", 3),
+    ("plant", "delta", 4),
+    ("plant", "euler", 3),
+    ("plant", "tau_cmg", 3),
+    ("controller", "delta_dot_cmd", 4),
+    ("controller", "tau_d", 3),
+];
+
+/// `base[1]`..`base[n]`.
+pub fn expand(groups: &[(&str, usize)]) -> Vec<String> {
+    groups.iter().flat_map(|&(g, n)| (1..=n).map(move |i| format!("{g}[{i}]"))).collect()
+}
+
+/// [`DEFAULT_COLUMNS`] as `plant.q[1]`, ...
+pub fn default_columns() -> Vec<String> {
+    DEFAULT_COLUMNS.iter().flat_map(|&(side, g, n)| (1..=n).map(move |i| format!("{side}.{g}[{i}]"))).collect()
+}
+
+/// How the outputs of one FMU reach the inputs of the other (see the module documentation).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scheme {
+    GaussSeidel,
+    Jacobi,
+    SequentialPlantFirst,
+}
+
+impl Scheme {
+    pub fn parse(s: &str) -> Result<Scheme, String> {
+        match s {
+            "gauss-seidel" | "gs" => Ok(Scheme::GaussSeidel),
+            "jacobi" => Ok(Scheme::Jacobi),
+            "sequential-plant-first" => Ok(Scheme::SequentialPlantFirst),
+            other => Err(format!("unknown scheme {other:?} (gauss-seidel, jacobi, sequential-plant-first)")),
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Scheme::GaussSeidel => "gauss-seidel",
+            Scheme::Jacobi => "jacobi",
+            Scheme::SequentialPlantFirst => "sequential-plant-first",
+        }
+    }
+}
+
+/// One case as written by packaging into `target/fmu/cases/<Case>.json`.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Case {
+    pub name: String,
+    pub stop_time: f64,
+    pub step_size: f64,
+    /// Parameter values of the plant (over its start values), in file order.
+    pub plant: Vec<(String, f64)>,
+    /// Parameter values of the controller.
+    pub controller: Vec<(String, f64)>,
+}
+
+/// A JSON value, as far as the case files need it.
+#[derive(Clone, Debug, PartialEq)]
+enum Json {
+    Null,
+    Bool(bool),
+    Num(f64),
+    Str(String),
+    Arr(Vec<Json>),
+    Obj(Vec<(String, Json)>),
+}
+
+struct Parser<'a> {
+    s: &'a [u8],
+    i: usize,
+}
+
+impl Parser<'_> {
+    fn ws(&mut self) {
+        while self.i < self.s.len() && self.s[self.i].is_ascii_whitespace() {
+            self.i += 1;
+        }
+    }
+
+    fn err(&self, what: &str) -> String {
+        format!("case JSON: {what} at byte {}", self.i)
+    }
+
+    fn eat(&mut self, c: u8) -> Result<(), String> {
+        self.ws();
+        if self.s.get(self.i) == Some(&c) {
+            self.i += 1;
+            Ok(())
+        } else {
+            Err(self.err(&format!("expected '{}'", c as char)))
+        }
+    }
+
+    fn value(&mut self) -> Result<Json, String> {
+        self.ws();
+        match self.s.get(self.i) {
+            Some(b'{') => {
+                self.i += 1;
+                let mut fields = Vec::new();
+                self.ws();
+                if self.s.get(self.i) == Some(&b'}') {
+                    self.i += 1;
+                    return Ok(Json::Obj(fields));
+                }
+                loop {
+                    self.ws();
+                    let Json::Str(k) = self.value()? else { return Err(self.err("expected a key")) };
+                    self.eat(b':')?;
+                    fields.push((k, self.value()?));
+                    self.ws();
+                    match self.s.get(self.i) {
+                        Some(b',') => self.i += 1,
+                        Some(b'}') => {
+                            self.i += 1;
+                            return Ok(Json::Obj(fields));
+                        }
+                        _ => return Err(self.err("expected ',' or '}'")),
+                    }
+                }
+            }
+            Some(b'[') => {
+                self.i += 1;
+                let mut items = Vec::new();
+                self.ws();
+                if self.s.get(self.i) == Some(&b']') {
+                    self.i += 1;
+                    return Ok(Json::Arr(items));
+                }
+                loop {
+                    items.push(self.value()?);
+                    self.ws();
+                    match self.s.get(self.i) {
+                        Some(b',') => self.i += 1,
+                        Some(b']') => {
+                            self.i += 1;
+                            return Ok(Json::Arr(items));
+                        }
+                        _ => return Err(self.err("expected ',' or ']'")),
+                    }
+                }
+            }
+            Some(b'"') => {
+                self.i += 1;
+                let mut out = String::new();
+                loop {
+                    let Some(&c) = self.s.get(self.i) else { return Err(self.err("unterminated string")) };
+                    self.i += 1;
+                    match c {
+                        b'"' => return Ok(Json::Str(out)),
+                        b'\\' => {
+                            let Some(&e) = self.s.get(self.i) else { return Err(self.err("bad escape")) };
+                            self.i += 1;
+                            match e {
+                                b'"' => out.push('"'),
+                                b'\\' => out.push('\\'),
+                                b'/' => out.push('/'),
+                                b'n' => out.push('\n'),
+                                b't' => out.push('\t'),
+                                b'r' => out.push('\r'),
+                                b'b' => out.push('\u{8}'),
+                                b'f' => out.push('\u{c}'),
+                                b'u' => {
+                                    let hex = self.s.get(self.i..self.i + 4).ok_or_else(|| self.err("bad \\u"))?;
+                                    let code = u32::from_str_radix(std::str::from_utf8(hex).unwrap_or("?"), 16)
+                                        .map_err(|_| self.err("bad \\u"))?;
+                                    self.i += 4;
+                                    out.push(char::from_u32(code).unwrap_or('\u{fffd}'));
+                                }
+                                _ => return Err(self.err("bad escape")),
+                            }
+                        }
+                        _ => {
+                            // Copy one UTF-8 sequence.
+                            let start = self.i - 1;
+                            let len = match c {
+                                0xF0..=0xFF => 4,
+                                0xE0..=0xEF => 3,
+                                0xC0..=0xDF => 2,
+                                _ => 1,
+                            };
+                            let bytes = self.s.get(start..start + len).ok_or_else(|| self.err("bad UTF-8"))?;
+                            out.push_str(std::str::from_utf8(bytes).map_err(|_| self.err("bad UTF-8"))?);
+                            self.i = start + len;
+                        }
+                    }
+                }
+            }
+            Some(b't') if self.s[self.i..].starts_with(b"true") => {
+                self.i += 4;
+                Ok(Json::Bool(true))
+            }
+            Some(b'f') if self.s[self.i..].starts_with(b"false") => {
+                self.i += 5;
+                Ok(Json::Bool(false))
+            }
+            Some(b'n') if self.s[self.i..].starts_with(b"null") => {
+                self.i += 4;
+                Ok(Json::Null)
+            }
+            Some(_) => {
+                let start = self.i;
+                while self.i < self.s.len() && matches!(self.s[self.i], b'-' | b'+' | b'.' | b'e' | b'E' | b'0'..=b'9')
+                {
+                    self.i += 1;
+                }
+                let text = std::str::from_utf8(&self.s[start..self.i]).unwrap_or("");
+                text.parse::<f64>().map(Json::Num).map_err(|_| self.err(&format!("bad number {text:?}")))
+            }
+            None => Err(self.err("unexpected end")),
+        }
+    }
+}
+
+/// Parses `cases/<Case>.json` (`{"name", "description", "stop_time", "step_size",
+/// "plant": {name: value}, "controller": {name: value}}`).
+pub fn parse_case(text: &str) -> Result<Case, String> {
+    let mut p = Parser { s: text.as_bytes(), i: 0 };
+    let Json::Obj(fields) = p.value()? else { return Err("case JSON: not an object".into()) };
+    let mut case = Case::default();
+    let values = |v: &Json, what: &str| -> Result<Vec<(String, f64)>, String> {
+        let Json::Obj(f) = v else { return Err(format!("case JSON: {what} is not an object")) };
+        f.iter()
+            .map(|(k, v)| match v {
+                Json::Num(x) => Ok((k.clone(), *x)),
+                _ => Err(format!("case JSON: {what}.{k} is not a number")),
+            })
+            .collect()
+    };
+    for (k, v) in &fields {
+        match (k.as_str(), v) {
+            ("name", Json::Str(s)) => case.name = s.clone(),
+            ("stop_time", Json::Num(x)) => case.stop_time = *x,
+            ("step_size", Json::Num(x)) => case.step_size = *x,
+            ("plant", v) => case.plant = values(v, "plant")?,
+            ("controller", v) => case.controller = values(v, "controller")?,
+            _ => {}
+        }
+    }
+    if !(case.stop_time > 0.0 && case.step_size > 0.0) {
+        return Err(format!("case JSON: stop_time {} / step_size {} must be > 0", case.stop_time, case.step_size));
+    }
+    Ok(case)
+}
+
+/// How the master computes the communication points `t_i` it passes to `fmi2DoStep`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TimeGrid {
+    /// `t_i = i as f64 * h` (`scripts/closed_loop.py`, the FMUContainer, this master's default).
+    Float,
+    /// libcosim's: time is an integer number of nanoseconds, `t_i = (i * h_ns) as f64 / 1e9`,
+    /// the correctly rounded `i h`, which differs from `i as f64 * h` in the last bit at some
+    /// steps (`9 * 0.001 = 0.009000000000000001`, `9e6 / 1e9 = 0.009`), and the step size
+    /// passed to `fmi2DoStep` is `t_{i+1} - t_i` in floating point (libcosim's
+    /// `to_double_duration(d, start)`), e.g. `0.009 - 0.008 = 0.0009999999999999992`.
+    Nanoseconds,
+}
+
+impl TimeGrid {
+    /// Communication point `i` with step `h`.
+    pub fn at(self, h: f64, i: usize) -> f64 {
+        match self {
+            TimeGrid::Float => time_at(0.0, h, i),
+            TimeGrid::Nanoseconds => {
+                let h_ns = (h * 1e9).round() as i64;
+                (i as i64 * h_ns) as f64 / 1e9
+            }
+        }
+    }
+
+    /// The communication step size from `t_i` as the master passes it to `fmi2DoStep`.
+    pub fn step(self, h: f64, i: usize) -> f64 {
+        match self {
+            TimeGrid::Float => h,
+            TimeGrid::Nanoseconds => self.at(h, i + 1) - self.at(h, i),
+        }
+    }
+}
+
+/// One run: `steps` steps of `h` from 0, a row every `every` steps (and at the end).
+#[derive(Clone, Debug)]
+pub struct Run<'a> {
+    pub case: &'a Case,
+    pub scheme: Scheme,
+    pub grid: TimeGrid,
+    pub h: f64,
+    pub steps: usize,
+    pub every: usize,
+    /// `plant.<name>` / `controller.<name>` (Real variables).
+    pub columns: &'a [String],
+    /// Suffix of the instance names (`plant<suffix>`), so that concurrent runs differ.
+    pub instance_suffix: &'a str,
+}
+
+/// The recorded rows: `times[k]` and `rows[k][c]` for column `c` of [`Run::columns`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Recording {
+    pub columns: Vec<String>,
+    pub times: Vec<f64>,
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl Recording {
+    /// Whether the two recordings are equal to the bit.
+    pub fn bit_identical(&self, other: &Recording) -> bool {
+        let bits =
+            |r: &Recording| r.times.iter().chain(r.rows.iter().flatten()).map(|x| x.to_bits()).collect::<Vec<_>>();
+        self.columns == other.columns && self.rows.len() == other.rows.len() && bits(self) == bits(other)
+    }
+
+    /// The recording as CSV: `"time","plant.q[1]",...`, values like C's `%.17g`.
+    pub fn to_csv(&self) -> String {
+        let mut out = String::with_capacity(32 * (self.columns.len() + 1) * (self.rows.len() + 1));
+        out.push_str("\"time\"");
+        for c in &self.columns {
+            let _ = write!(out, ",\"{c}\"");
+        }
+        out.push('\n');
+        for (t, row) in self.times.iter().zip(&self.rows) {
+            out.push_str(&fmt_g17(*t));
+            for x in row {
+                out.push(',');
+                out.push_str(&fmt_g17(*x));
+            }
+            out.push('\n');
+        }
+        out
+    }
+
+    /// The column called `name`.
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let k = self.columns.iter().position(|c| c == name)?;
+        Some(self.rows.iter().map(|r| r[k]).collect())
+    }
+}
+
+fn ok(what: &str, r: Result<Fmi2Res, Fmi2Error>) -> Result<(), String> {
+    match r {
+        Ok(Fmi2Res::OK) => Ok(()),
+        other => Err(format!("{what} returned {other:?}")),
+    }
+}
+
+struct Side {
+    inst: InstanceCS,
+    vr: BTreeMap<String, u32>,
+}
+
+impl Side {
+    fn new(fmu: &Fmu, name: &str) -> Side {
+        let vr = fmu.model_description().get_model_variables().map(|v| (v.name.clone(), v.value_reference)).collect();
+        Side { inst: fmu.instantiate(name), vr }
+    }
+
+    fn vrs(&self, names: &[String]) -> Result<Vec<u32>, String> {
+        names.iter().map(|n| self.vr.get(n).copied().ok_or_else(|| format!("no variable {n}"))).collect()
+    }
+
+    fn get(&mut self, vrs: &[u32], buf: &mut [f64]) -> Result<(), String> {
+        ok("fmi2GetReal", self.inst.get_real(vrs, buf))
+    }
+
+    fn set(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), String> {
+        ok("fmi2SetReal", self.inst.set_real(vrs, values))
+    }
+}
+
+/// Runs the closed loop of `plant` and `controller` (the packaged FMUs) as `run` says.
+pub fn run(plant: &Fmu, controller: &Fmu, run: &Run<'_>) -> Result<Recording, String> {
+    let (h, n) = (run.h, run.steps);
+    let stop = time_at(0.0, h, n);
+    let mut p = Side::new(plant, &format!("plant{}", run.instance_suffix));
+    let mut c = Side::new(controller, &format!("controller{}", run.instance_suffix));
+    for (side, params) in [(&mut p, &run.case.plant), (&mut c, &run.case.controller)] {
+        ok("fmi2SetupExperiment", Common::setup_experiment(&mut side.inst, None, 0.0, Some(stop)))?;
+        let names: Vec<String> = params.iter().map(|(k, _)| k.clone()).collect();
+        let values: Vec<f64> = params.iter().map(|(_, v)| *v).collect();
+        if !names.is_empty() {
+            let vrs = side.vrs(&names)?;
+            side.set(&vrs, &values)?;
+        }
+        ok("fmi2EnterInitializationMode", Common::enter_initialization_mode(&mut side.inst))?;
+    }
+    let p2c = expand(PLANT_TO_CONTROLLER);
+    let c2p = expand(CONTROLLER_TO_PLANT);
+    let (p_out, c_in) = (p.vrs(&p2c)?, c.vrs(&p2c)?);
+    let (c_out, p_in) = (c.vrs(&c2p)?, p.vrs(&c2p)?);
+    let mut y = vec![0.0; p_out.len()];
+    let mut u = vec![0.0; c_out.len()];
+
+    // Gauss-Seidel: the controller's inputs first, then its command (computed from them).
+    let exchange_gs = |p: &mut Side, c: &mut Side, y: &mut [f64], u: &mut [f64]| -> Result<(), String> {
+        p.get(&p_out, y)?;
+        c.set(&c_in, y)?;
+        c.get(&c_out, u)?;
+        p.set(&p_in, u)
+    };
+
+    exchange_gs(&mut p, &mut c, &mut y, &mut u)?;
+    ok("plant fmi2ExitInitializationMode", Common::exit_initialization_mode(&mut p.inst))?;
+    ok("controller fmi2ExitInitializationMode", Common::exit_initialization_mode(&mut c.inst))?;
+    exchange_gs(&mut p, &mut c, &mut y, &mut u)?;
+
+    let mut rec_p = Vec::new();
+    let mut rec_c = Vec::new();
+    for (k, col) in run.columns.iter().enumerate() {
+        match col.split_once('.') {
+            Some(("plant", name)) => rec_p.push((k, *p.vrs(&[name.to_owned()])?.first().unwrap_or(&0))),
+            Some(("controller", name)) => rec_c.push((k, *c.vrs(&[name.to_owned()])?.first().unwrap_or(&0))),
+            _ => return Err(format!("column {col:?}: expected plant.<name> or controller.<name>")),
+        }
+    }
+    let (pv, cv): (Vec<u32>, Vec<u32>) = (rec_p.iter().map(|x| x.1).collect(), rec_c.iter().map(|x| x.1).collect());
+    let mut rec = Recording { columns: run.columns.to_vec(), times: Vec::new(), rows: Vec::new() };
+    let (mut pb, mut cb) = (vec![0.0; pv.len()], vec![0.0; cv.len()]);
+    // A row holds what the master itself sees at t_{i+1}: for Gauss-Seidel the values after the
+    // exchange (as closed_loop.py records them), for Jacobi the outputs as read right after the
+    // steps, before any input is set (as libcosim's observers and the FMUContainer show them),
+    // for the sequential scheme each FMU's outputs right after its own step (the FMUContainer).
+    let row_of = |pb: &[f64], cb: &[f64]| {
+        let mut row = vec![0.0; run.columns.len()];
+        for (j, (k, _)) in rec_p.iter().enumerate() {
+            row[*k] = pb[j];
+        }
+        for (j, (k, _)) in rec_c.iter().enumerate() {
+            row[*k] = cb[j];
+        }
+        row
+    };
+    p.get(&pv, &mut pb)?;
+    c.get(&cv, &mut cb)?;
+    rec.times.push(0.0);
+    rec.rows.push(row_of(&pb, &cb));
+    let every = run.every.max(1);
+    for i in 0..n {
+        let (t, hh) = (run.grid.at(h, i), run.grid.step(h, i));
+        let due = (i + 1) % every == 0 || i + 1 == n;
+        match run.scheme {
+            Scheme::GaussSeidel => {
+                ok("plant fmi2DoStep", p.inst.do_step(t, hh, true))?;
+                ok("controller fmi2DoStep", c.inst.do_step(t, hh, true))?;
+                exchange_gs(&mut p, &mut c, &mut y, &mut u)?;
+                if due {
+                    p.get(&pv, &mut pb)?;
+                    c.get(&cv, &mut cb)?;
+                }
+            }
+            Scheme::Jacobi => {
+                ok("plant fmi2DoStep", p.inst.do_step(t, hh, true))?;
+                ok("controller fmi2DoStep", c.inst.do_step(t, hh, true))?;
+                p.get(&p_out, &mut y)?;
+                c.get(&c_out, &mut u)?;
+                if due {
+                    p.get(&pv, &mut pb)?;
+                    c.get(&cv, &mut cb)?;
+                }
+                c.set(&c_in, &y)?;
+                p.set(&p_in, &u)?;
+            }
+            Scheme::SequentialPlantFirst => {
+                ok("plant fmi2DoStep", p.inst.do_step(t, hh, true))?;
+                p.get(&p_out, &mut y)?;
+                if due {
+                    p.get(&pv, &mut pb)?;
+                }
+                c.set(&c_in, &y)?;
+                ok("controller fmi2DoStep", c.inst.do_step(t, hh, true))?;
+                c.get(&c_out, &mut u)?;
+                if due {
+                    c.get(&cv, &mut cb)?;
+                }
+                p.set(&p_in, &u)?;
+            }
+        }
+        if due {
+            rec.times.push(run.grid.at(h, i + 1));
+            rec.rows.push(row_of(&pb, &cb));
+        }
+    }
+    ok("plant fmi2Terminate", Common::terminate(&mut p.inst))?;
+    ok("controller fmi2Terminate", Common::terminate(&mut c.inst))?;
+    Ok(rec)
+}
+
+/// The number of steps of `h` in `[0, stop]` (which must be a whole number, to 1e-9).
+pub fn steps(stop: f64, h: f64) -> Result<usize, String> {
+    let n = stop / h;
+    let r = n.round();
+    if !(h > 0.0 && r >= 1.0 && (n - r).abs() <= 1e-9 * r) {
+        return Err(format!("{stop} s is not a whole number of {h} s steps"));
+    }
+    Ok(r as usize)
+}
