@@ -1,0 +1,21 @@
+//! `profile-loop native|c_abi [steps]`: runs the Case 1 closed loop (default 2 000 steps of
+//! 1 ms) natively or through the C ABI of the packaged FMUs, for a profiler, e.g.
+//! `valgrind --tool=callgrind target/release/profile-loop native 2000`.
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let mode = args.get(1).map(String::as_str).unwrap_or("native");
+    let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(2000);
+    let m = match mode {
+        "native" => fmu_bench::native::ClosedLoop::new().run(n, fmu_bench::H),
+        "c_abi" => {
+            let pair = fmu_bench::capi::Pair::load(&fmu_bench::fmu_dir()).unwrap_or_else(|e| panic!("{e}"));
+            fmu_bench::capi::ClosedLoop::new(&pair, n as f64 * fmu_bench::H).run(n, fmu_bench::H)
+        }
+        other => {
+            eprintln!("usage: profile-loop native|c_abi [steps] (got {other:?})");
+            std::process::exit(2);
+        }
+    };
+    println!("{mode}: {n} steps, q = {:?}", &m[..4]);
+}

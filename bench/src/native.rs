@@ -1,0 +1,93 @@
+//! The same model code as the FMUs, called directly: `physics::advance` for the plant,
+//! `law::advance` and `law::outputs` for the controller, with the parameters the FMUs
+//! read from their start values (the paper's Case 1). No FMI, no value table.
+
+use auv_cmg_plant::model as pm;
+use auv_cmg_plant::physics::{self, Inputs, NX, Params as PlantParams};
+use auv_cmg_plant::variables as pv;
+use ftceso_smc_controller::law::{self, Measured, Params as CtrlParams, State};
+use ftceso_smc_controller::model as cm;
+
+/// The plant's parameters, inputs, internal step and initial state from its start values.
+pub fn plant_setup() -> (PlantParams, Inputs, f64, [f64; NX]) {
+    let values = fmu_runtime::start_values::<auv_cmg_plant::Plant>();
+    let x0 = pm::initial_state(&values).expect("initial state");
+    (pm::params_from(&values), pm::inputs_from(&values), values[pv::H_MAX], x0)
+}
+
+/// The controller's parameters from its start values.
+pub fn ctrl_params() -> CtrlParams {
+    cm::params_from(&fmu_runtime::start_values::<ftceso_smc_controller::Controller>())
+}
+
+/// The controller's measurement from the plant's state.
+#[inline]
+pub fn measured(x: &[f64; NX]) -> Measured {
+    let a = |i: usize, n: usize| -> [f64; 4] {
+        let mut o = [0.0; 4];
+        o[..n].copy_from_slice(&x[i..i + n]);
+        o
+    };
+    let nu1 = a(physics::I_NU1, 3);
+    let nu2 = a(physics::I_NU2, 3);
+    Measured {
+        q: a(physics::I_QUAT, 4),
+        nu1: [nu1[0], nu1[1], nu1[2]],
+        nu2: [nu2[0], nu2[1], nu2[2]],
+        delta: a(physics::I_DELTA, 4),
+    }
+}
+
+/// The measurement as the 14 numbers the FMUs exchange (q, nu1, nu2, delta).
+pub fn measurement_vec(x: &[f64; NX]) -> [f64; 14] {
+    let mut m = [0.0; 14];
+    m.copy_from_slice(&x[physics::I_QUAT..physics::I_QUAT + 14]);
+    m
+}
+
+/// The closed loop of plant and controller without FMI, in the order of the FMI loop:
+/// step both from the same measurement and command, then measure and command again.
+pub struct ClosedLoop {
+    pub pp: PlantParams,
+    pub u: Inputs,
+    pub h_max: f64,
+    pub x: [f64; NX],
+    pub cp: CtrlParams,
+    pub z: State,
+    pub m: Measured,
+}
+
+impl ClosedLoop {
+    pub fn new() -> Self {
+        let (pp, mut u, h_max, x) = plant_setup();
+        let cp = ctrl_params();
+        let m = measured(&x);
+        let z = law::initial_state(&cp, 0.0, &m);
+        u.delta_dot_cmd = law::outputs(&cp, 0.0, &z, &m).delta_dot_cmd;
+        ClosedLoop { pp, u, h_max, x, cp, z, m }
+    }
+
+    /// Communication step `i` (from `i h` to `(i + 1) h`).
+    #[inline]
+    pub fn step(&mut self, i: usize, h: f64) {
+        let t = i as f64 * h;
+        physics::advance(&self.pp, t, &mut self.x, &self.u, h, self.h_max);
+        law::advance(&self.cp, t, &mut self.z, &self.m, h);
+        self.m = measured(&self.x);
+        self.u.delta_dot_cmd = law::outputs(&self.cp, t + h, &self.z, &self.m).delta_dot_cmd;
+    }
+
+    /// Runs `n` steps from t = 0 and returns the last measurement.
+    pub fn run(&mut self, n: usize, h: f64) -> [f64; 14] {
+        for i in 0..n {
+            self.step(i, h);
+        }
+        measurement_vec(&self.x)
+    }
+}
+
+impl Default for ClosedLoop {
+    fn default() -> Self {
+        Self::new()
+    }
+}
