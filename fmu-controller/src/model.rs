@@ -19,11 +19,7 @@ pub const STATE_NAMES: [&str; NS] = [
     "varpi[1]", "varpi[2]", "varpi[3]",
 ];
 
-fn arr<const K: usize>(values: &[f64], start: usize) -> [f64; K] {
-    let mut a = [0.0; K];
-    a.copy_from_slice(&values[start..start + K]);
-    a
-}
+use fmu_runtime::vars::array_at as arr;
 
 /// Reads the law's parameters from the values (names resolved at compile time).
 pub fn params_from(values: &[f64]) -> Params {

@@ -242,8 +242,7 @@ pub const A_R: usize = at("a_r[1]");
 pub const W_R: usize = at("w_r[1]");
 pub const H_INT: usize = at("h_int");
 
-/// A named set of parameter values, applied over the start values.
-pub type ParameterSet = &'static [(&'static str, f64)];
+pub use fmu_runtime::vars::ParameterSet;
 
 /// The controller settings of the paper's Case 2 (MODEL.md 1.2): its reference.
 pub const CASE2: ParameterSet = &[
@@ -256,12 +255,7 @@ pub const CASE2: ParameterSet = &[
     ("w_r[3]", core::f64::consts::PI / 20.0),
 ];
 
-/// Start values with a parameter set applied. Panics on a name not in the table (a
-/// programming error caught by the tests).
-pub fn with_set(mut values: Vec<f64>, set: ParameterSet) -> Vec<f64> {
-    for (name, value) in set {
-        let i = VARIABLES.iter().position(|v| v.name == *name).expect("parameter set names a variable");
-        values[i] = *value;
-    }
-    values
+/// Start values with a parameter set applied (see [`fmu_runtime::vars::with_set`]).
+pub fn with_set(values: Vec<f64>, set: ParameterSet) -> Vec<f64> {
+    fmu_runtime::vars::with_set(&VARIABLES, values, set)
 }

@@ -22,11 +22,7 @@ pub const STATE_NAMES: [&str; NX] = [
     "nu2[3]", "delta[1]", "delta[2]", "delta[3]", "delta[4]",
 ];
 
-fn arr<const K: usize>(values: &[f64], start: usize) -> [f64; K] {
-    let mut a = [0.0; K];
-    a.copy_from_slice(&values[start..start + K]);
-    a
-}
+use fmu_runtime::vars::array_at as arr;
 
 /// Reads the physical parameters from the values (by name, resolved at compile time).
 pub fn params_from(values: &[f64]) -> Params {

@@ -331,8 +331,7 @@ pub const DEAD_ZONE: usize = at("dead_zone");
 pub const EFFECTIVENESS: usize = at("effectiveness[1]");
 pub const STUCK: usize = at("stuck[1]");
 
-/// A named set of parameter values, applied over the start values.
-pub type ParameterSet = &'static [(&'static str, f64)];
+pub use fmu_runtime::vars::ParameterSet;
 
 /// MODEL.md 1.1 preset B: the physically consistent reading of Prestero's table (hull
 /// symmetry Y_vv = Z_ww; K_pd that reproduces Prestero's M_rp).
@@ -359,12 +358,7 @@ pub const CASE2: ParameterSet = &[
     ("w_I[3]", 0.3),
 ];
 
-/// Start values with a parameter set applied. Panics on a name not in the table (a
-/// programming error caught by the tests).
-pub fn with_set(mut values: Vec<f64>, set: ParameterSet) -> Vec<f64> {
-    for (name, value) in set {
-        let i = VARIABLES.iter().position(|v| v.name == *name).expect("parameter set names a variable");
-        values[i] = *value;
-    }
-    values
+/// Start values with a parameter set applied (see [`fmu_runtime::vars::with_set`]).
+pub fn with_set(values: Vec<f64>, set: ParameterSet) -> Vec<f64> {
+    fmu_runtime::vars::with_set(&VARIABLES, values, set)
 }

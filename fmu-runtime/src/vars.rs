@@ -455,3 +455,23 @@ pub const fn numbered<const N: usize>(vars: &[Variable]) -> [Variable; N] {
     }
     out
 }
+
+/// A named set of parameter values (name, value), applied over the start values.
+pub type ParameterSet = &'static [(&'static str, f64)];
+
+/// `values` with a parameter set applied, names looked up in `vars`. Panics on a name not
+/// in the table (a programming error caught by each model's tests).
+pub fn with_set(vars: &[Variable], mut values: Vec<f64>, set: ParameterSet) -> Vec<f64> {
+    for (name, value) in set {
+        let i = vars.iter().position(|v| v.name == *name).expect("parameter set names a variable");
+        values[i] = *value;
+    }
+    values
+}
+
+/// `K` consecutive values starting at `start` (an array variable of the table).
+pub fn array_at<const K: usize>(values: &[f64], start: usize) -> [f64; K] {
+    let mut a = [0.0; K];
+    a.copy_from_slice(&values[start..start + K]);
+    a
+}
