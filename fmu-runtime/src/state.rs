@@ -59,10 +59,12 @@
 //!
 //! Deserialization checks, in order, and refuses with a message naming what is wrong:
 //! the length (exact), the checksum, the magic, the version, the model identifier and the
-//! GUID, the mode, the flags, the times (finite), the value count, every value (finite;
-//! parameters and inputs also of their type and within min/max), the state count, every
-//! state (finite), and that the model can be rebuilt (`Model::new` then
-//! `Model::set_states`). The length comes first so that a truncated copy is reported as
+//! GUID, the mode, the flags, the times (finite; the stop time 0 when not defined), that
+//! the mode and the model flag agree (StepComplete has a model, Instantiated has none), the value count, every value (finite; parameters and inputs
+//! also of their type and within min/max), the state count, every state (finite; 0 when
+//! there is no model), and that the model can be rebuilt (`Model::new` then
+//! `Model::set_states`). So the bytes accepted are exactly the bytes `serialize` writes:
+//! `serialize(deserialize(b)) == b`. The length comes first so that a truncated copy is reported as
 //! such; the checksum second so that a single changed byte anywhere, header included, is
 //! reported as corruption.
 
@@ -442,6 +444,24 @@ pub fn deserialize<M: Model>(bytes: &[u8], guid: &str) -> Result<FmuState<M>, St
     }
     let start_time = r.finite("startTime")?;
     let stop_time = r.finite("stopTime")?;
+    // The writer puts 0 there when no stop time is defined: anything else is not a state
+    // this format can hold (and would not survive a round trip).
+    if flags & FLAG_STOP_TIME == 0 && stop_time.to_bits() != 0 {
+        return Err(format!(
+            "stopTime = {stop_time:e}, but the flags say no stop time is defined (the field must then be 0)"
+        ));
+    }
+    let has_model = flags & FLAG_MODEL != 0;
+    match (mode, has_model) {
+        // (Terminated may have none: fmi2Terminate is accepted straight after instantiate.)
+        (Mode::StepComplete, false) => {
+            return Err(format!("mode {} without a model (the flags say there is none)", mode.name()));
+        }
+        (Mode::Instantiated, true) => {
+            return Err("mode Instantiated with a model (a model exists only from Initialization Mode on)".into());
+        }
+        _ => {}
+    }
     let time = r.finite("time")?;
     let last_successful_time = r.finite("lastSuccessfulTime")?;
     let vars = M::variables();
@@ -462,12 +482,19 @@ pub fn deserialize<M: Model>(bytes: &[u8], guid: &str) -> Result<FmuState<M>, St
     }
     let mut states = Vec::with_capacity(ns);
     for name in names {
-        states.push(r.finite(&format!("state {name}"))?);
+        let x = r.finite(&format!("state {name}"))?;
+        // Without a model the writer puts zeros there.
+        if !has_model && x.to_bits() != 0 {
+            return Err(format!(
+                "state {name} = {x:e}, but the flags say there is no model (the states must then be 0)"
+            ));
+        }
+        states.push(x);
     }
     if r.pos != body.len() {
         return Err(format!("{} unexpected bytes before the checksum", body.len() - r.pos));
     }
-    let model = if flags & FLAG_MODEL != 0 {
+    let model = if has_model {
         let mut m = M::new(&values, start_time).map_err(|e| format!("the model cannot be rebuilt: {e}"))?;
         if m.states().len() != ns {
             return Err(format!("internal: the rebuilt model has {} states, not {ns}", m.states().len()));

@@ -748,3 +748,52 @@ mod c_layer {
         }
     }
 }
+
+/// Bug found by fuzzing (`fuzz/`, target `deserialize_plant`, then `deserialize_controller`):
+/// `fmi2DeSerializeFMUstate` accepted bytes that `fmi2SerializeFMUstate` never writes, so
+/// `serialize(deserialize(b)) != b`: a non-zero stop time while the flags say none is
+/// defined, non-zero model states while the flags say there is no model, and a mode that
+/// contradicts the model flag (StepComplete without a model then failed at the next
+/// fmi2DoStep with "internal: no model in StepComplete").
+#[test]
+fn deserialize_refuses_non_canonical_bytes_found_by_fuzzing() {
+    let guid = crate::xml::guid::<Toy>();
+    let l = layout::<Toy>(&guid);
+    let put_f64 = |b: &mut Vec<u8>, at: usize, x: f64| b[at..at + 8].copy_from_slice(&x.to_le_bytes());
+    let crafted = |bytes: &[u8], edit: &dyn Fn(&mut Vec<u8>)| {
+        let mut b = bytes.to_vec();
+        edit(&mut b);
+        rechecksum(&mut b);
+        refusal(&b)
+    };
+    // A state without a stop time and without a model: straight after instantiate.
+    let (mut i, _) = fresh::<Toy>();
+    let s = i.get_fmu_state().unwrap();
+    let bare = serialized(&mut i, &s);
+    assert_eq!(bare[l.flags], 0b100, "no stop time, no model, outputs stale");
+    let stop_at = l.time - 8;
+    for x in [1.0, -0.0, 5e-324] {
+        let msg = crafted(&bare, &|b| put_f64(b, stop_at, x));
+        assert!(msg.contains("but the flags say no stop time is defined"), "{x}: {msg}");
+    }
+    for k in 0..3 {
+        let msg = crafted(&bare, &|b| put_f64(b, l.states + 8 * k, -0.0));
+        assert!(msg.contains("but the flags say there is no model"), "state {k}: {msg}");
+    }
+    let msg = crafted(&bare, &|b| b[l.mode] = 2);
+    assert!(msg.contains("mode StepComplete without a model"), "{msg}");
+    // Instantiated with a model: flag set on a state that has none.
+    let msg = crafted(&bare, &|b| b[l.flags] |= 0b010);
+    assert!(msg.contains("mode Instantiated with a model"), "{msg}");
+
+    // What the writer produces is still accepted, in every mode and flag combination it
+    // writes (Terminated without a model included), and round-trips exactly.
+    let (mut t, _) = fresh::<Toy>();
+    assert_eq!(t.terminate(), Status::Ok);
+    for mut inst in [i, t, initialized::<Toy>().0] {
+        let s = inst.get_fmu_state().unwrap();
+        let bytes = serialized(&mut inst, &s);
+        let back = inst.deserialize_fmu_state(&bytes).expect("canonical bytes");
+        assert_eq!(serialized(&mut inst, &back), bytes, "round trip");
+    }
+}
