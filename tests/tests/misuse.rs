@@ -687,7 +687,13 @@ fn non_finite_and_out_of_range_values_are_refused_and_change_nothing() {
             // After the reset the start values are back.
             init(s, None);
             let got = read(s, &[v.j0, v.rate_max, v.cmd[0], v.cmd[1]], "after reset");
-            assert_eq!(got, [100f64, 2.0, 0.0, 0.0].map(f64::to_bits), "[{}] start values after reset", s.backend());
+            assert_eq!(
+                got,
+                [auv_cmg_plant::physics::DEFAULT_J0, auv_cmg_plant::physics::DEFAULT_RATE_MAX, 0.0, 0.0]
+                    .map(f64::to_bits),
+                "[{}] start values after reset",
+                s.backend()
+            );
             reset_ok(s);
         }
         // Below min / above max.
