@@ -10,6 +10,9 @@ use std::path::{Path, PathBuf};
 /// `modelIdentifier` of the plant FMU.
 pub const PLANT_ID: &str = "AuvCmgPlant";
 
+/// `modelIdentifier` of the controller FMU.
+pub const CONTROLLER_ID: &str = "FtcesoSmcController";
+
 /// The workspace root: the parent of this crate's manifest directory.
 pub fn workspace_root() -> PathBuf {
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -50,4 +53,9 @@ pub fn require_fmu(model_identifier: &str) -> PathBuf {
 /// The packaged plant FMU (see [`require_fmu`]).
 pub fn plant_fmu() -> PathBuf {
     require_fmu(PLANT_ID)
+}
+
+/// The packaged controller FMU (see [`require_fmu`]).
+pub fn controller_fmu() -> PathBuf {
+    require_fmu(CONTROLLER_ID)
 }

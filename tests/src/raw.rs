@@ -150,6 +150,15 @@ pub struct RawInstance<'a> {
     freed: bool,
 }
 
+impl<'a> RawInstance<'a> {
+    /// Takes ownership of a component returned by [`RawFmu::instantiate_with`] whose
+    /// callbacks log into `sink` (it is freed on drop).
+    pub fn adopt(fmu: &'a RawFmu, c: fmi2Component, sink: LogSink) -> RawInstance<'a> {
+        assert!(!c.is_null(), "adopt: NULL component");
+        RawInstance { fmu, c, sink, freed: false }
+    }
+}
+
 impl RawInstance<'_> {
     fn api(&self) -> &sys::Fmi2Binding {
         &self.fmu.api

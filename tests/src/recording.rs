@@ -231,3 +231,30 @@ impl FmiLogCapture {
         lock(&FMI_LOG.records).remove(instance_name).unwrap_or_default()
     }
 }
+
+/// What is wrong with a record of the recording logger, if anything: the rules every log
+/// call of this project's FMUs must follow (non-NULL declared category, the category that
+/// matches an error or warning status, a non-NULL message that is a safe printf format
+/// below FMPy's 2048-byte buffer, the instance name handed back).
+pub fn record_problem(r: &LogRecord, instance_name: &str) -> Option<String> {
+    let expected_category = match r.status {
+        3 | 4 => Some("logStatusError"),
+        1 => Some("logStatusWarning"),
+        _ => None,
+    };
+    if !r.category_declared() {
+        Some(format!("undeclared or NULL category (declared: {DECLARED_CATEGORIES:?}): {r:?}"))
+    } else if r.message_is_null {
+        Some(format!("NULL message: {r:?}"))
+    } else if !r.format_safe {
+        Some(format!("unescaped % in the message (the host formats it with vsnprintf): {r:?}"))
+    } else if r.message.len() >= 2048 {
+        Some(format!("message of {} bytes (FMPy's buffer is 2048)", r.message.len()))
+    } else if r.instance_name.as_deref() != Some(instance_name) {
+        Some(format!("instanceName not handed back (expected {instance_name:?}): {r:?}"))
+    } else if expected_category.is_some() && r.category.as_deref() != expected_category {
+        Some(format!("status {} logged under category {:?}: {r:?}", r.status, r.category))
+    } else {
+        None
+    }
+}

@@ -1,0 +1,6 @@
+//! Compiles the checking `fmi2CallbackLogger` (a C variadic function).
+
+fn main() {
+    println!("cargo::rerun-if-changed=src/logger.c");
+    cc::Build::new().file("src/logger.c").warnings(true).extra_warnings(true).compile("fuzz_logger");
+}
