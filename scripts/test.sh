@@ -21,3 +21,5 @@ echo "== cargo test"
 RUSTFLAGS="${RUSTFLAGS:-} -D warnings" cargo test --workspace --release
 echo "== pytest"
 REQUIRE_FMUS=1 "$py" -m pytest tests/python -q
+echo "== valgrind memcheck (closed loop, instantiate/free and FMU state cycles through the C ABI)"
+bash scripts/valgrind.sh
