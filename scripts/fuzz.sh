@@ -14,11 +14,21 @@
 # merged into fuzz/corpus/<target>/, which is then minimised with `cargo fuzz cmin`
 # (greedy set cover over edges, so it stays at about a hundred small files). A crash leaves its input in
 # fuzz/artifacts/<target>/ and makes the script exit 1 (after running every target).
+# Without FUZZ_UPDATE_CORPUS=1 the run must leave every file git sees as it was (`git
+# status` before and after; new inputs and crashes go to ignored directories only): the
+# script exits 1 otherwise.
 #
-# Needs the nightly toolchain and cargo-fuzz (`cargo install cargo-fuzz`).
+# Needs the nightly toolchain and cargo-fuzz (`cargo install cargo-fuzz --locked`;
+# scripts/test.sh installs it when missing).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root/fuzz"
+
+# What git sees (tracked changes and untracked, not ignored files), to compare after the run.
+git_state() {
+    git -C "$root" status --porcelain=v1 --untracked-files=all 2>/dev/null || echo "(not a git checkout)"
+}
+git_before="$(git_state)"
 
 seconds="${1:-60}"
 shift || true
@@ -75,4 +85,14 @@ done
 
 echo "== summary"
 printf '   %s\n' "${summary[@]}"
+if [ "${FUZZ_UPDATE_CORPUS:-0}" != "1" ]; then
+    git_after="$(git_state)"
+    if [ "$git_after" != "$git_before" ]; then
+        echo "fuzz.sh: the run changed files git sees (the corpus and seeds must only be read):" >&2
+        diff <(echo "$git_before") <(echo "$git_after") >&2 || true
+        status=1
+    else
+        echo "   git status unchanged by the run (corpus and seeds only read)"
+    fi
+fi
 exit "$status"

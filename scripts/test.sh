@@ -1,16 +1,37 @@
 #!/usr/bin/env bash
-# The whole test suite: formatting and lints, packaging, the Rust tests (unit, physics,
-# through the zipped FMUs with the fmi crate), fmpy validate, and the Python tests.
+# The whole test suite: formatting and lints (the workspace and the fuzz workspace),
+# packaging, the Rust tests (unit, physics, through the zipped FMUs with the fmi crate),
+# fmpy validate, the Python tests, valgrind memcheck, and the fuzz targets for a bounded
+# time.
+#
+#   FUZZ_SECONDS=45   seconds per fuzz target (4 targets); 0 skips the fuzz run (not the
+#                     fuzz workspace's fmt and clippy)
+#
+# The fuzz run needs the nightly toolchain (rustup) and cargo-fuzz; cargo-fuzz is
+# installed from crates.io (pinned, --locked) when missing. It fails on any crash and on
+# any change to the files git tracks (the corpus and seeds are only read).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/setup.sh
 py="$root/.venv/bin/python"
+fuzz_seconds="${FUZZ_SECONDS:-45}"
+# The cargo-fuzz release known to build with the toolchains of CI (stable 1.95, nightly).
+cargo_fuzz_version="0.13.2"
+
+if ! cargo +nightly --version >/dev/null 2>&1; then
+    echo "== installing the nightly toolchain (fuzz workspace: clippy, cargo-fuzz)"
+    rustup toolchain install nightly --profile minimal --component clippy
+fi
 
 echo "== cargo fmt --check"
 cargo fmt --all -- --check
+echo "== cargo fmt --check (fuzz workspace)"
+cargo fmt --manifest-path fuzz/Cargo.toml -- --check
 echo "== cargo clippy"
 RUSTFLAGS="${RUSTFLAGS:-} -D warnings" cargo clippy --workspace --all-targets --release -- -D warnings
+echo "== cargo clippy (fuzz workspace, nightly)"
+(cd fuzz && cargo +nightly clippy --all-targets -- -D warnings)
 echo "== packaging"
 RUSTFLAGS="${RUSTFLAGS:-} -D warnings" cargo run --release -q -p packaging
 echo "== fmpy validate"
@@ -23,3 +44,11 @@ echo "== pytest"
 REQUIRE_FMUS=1 "$py" -m pytest tests/python -q
 echo "== valgrind memcheck (closed loop, instantiate/free and FMU state cycles through the C ABI)"
 bash scripts/valgrind.sh
+if [ "$fuzz_seconds" != 0 ]; then
+    if ! cargo +nightly fuzz --version >/dev/null 2>&1; then
+        echo "== installing cargo-fuzz $cargo_fuzz_version"
+        cargo install cargo-fuzz --version "$cargo_fuzz_version" --locked
+    fi
+    echo "== fuzzing: 4 targets x $fuzz_seconds s (fails on a crash or a changed tracked file)"
+    bash scripts/fuzz.sh "$fuzz_seconds"
+fi

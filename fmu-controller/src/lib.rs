@@ -5,7 +5,8 @@
 //! - [`law`]: the control law of MODEL.md section 2, free of FMI.
 //! - [`variables`]: the variable table, the one source of truth of the model description.
 //! - [`Controller`]: the glue that makes it an [`fmu_runtime::Model`]; the C ABI is
-//!   exported by [`fmu_runtime::export_fmi2!`].
+//!   defined by [`fmu_runtime::export_fmi2!`] in [`fmi2_exports`], exported (unmangled) only
+//!   with the feature `export-symbols`.
 
 pub mod law;
 pub mod model;
@@ -13,7 +14,9 @@ pub mod variables;
 
 pub use model::Controller;
 
-fmu_runtime::export_fmi2!(Controller);
+// Unmangled `fmi2*` symbols only in the packaged cdylib (feature `export-symbols`, see
+// Cargo.toml); as an rlib the functions keep Rust names: `fmi2_exports::fmi2DoStep`.
+fmu_runtime::export_fmi2!(Controller, unmangled_if = feature = "export-symbols");
 
 /// HTML fragment for `documentation/index.html`: equations, conventions, known limits.
 pub const DOC_HTML: &str = include_str!("../doc.html");

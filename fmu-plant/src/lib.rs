@@ -4,8 +4,9 @@
 //!
 //! - [`physics`]: the equations of MODEL.md section 1, free of FMI.
 //! - [`variables`]: the variable table, the one source of truth of the model description.
-//! - [`Plant`]: the glue that makes it an [`fmu_runtime::Model`]; the C ABI is exported by
-//!   [`fmu_runtime::export_fmi2!`].
+//! - [`Plant`]: the glue that makes it an [`fmu_runtime::Model`]; the C ABI is defined by
+//!   [`fmu_runtime::export_fmi2!`] in [`fmi2_exports`], exported (unmangled) only with the
+//!   feature `export-symbols`.
 
 pub mod model;
 pub mod physics;
@@ -13,7 +14,9 @@ pub mod variables;
 
 pub use model::Plant;
 
-fmu_runtime::export_fmi2!(Plant);
+// Unmangled `fmi2*` symbols only in the packaged cdylib (feature `export-symbols`, see
+// Cargo.toml); as an rlib the functions keep Rust names: `fmi2_exports::fmi2DoStep`.
+fmu_runtime::export_fmi2!(Plant, unmangled_if = feature = "export-symbols");
 
 /// HTML fragment for `documentation/index.html`: equations, conventions, known limits.
 pub const DOC_HTML: &str = include_str!("../doc.html");

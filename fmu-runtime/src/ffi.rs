@@ -6,7 +6,11 @@
 //! - catches panics (a panic crossing `extern "C"` would abort the host); a panic poisons
 //!   the instance (state Fatal), is logged, and returns `fmi2Fatal`;
 //! - checks the component pointer (NULL, and a magic number against foreign pointers and
-//!   most double frees) and every array/string pointer before touching it;
+//!   most double frees) and every array/string pointer before touching it: an array
+//!   `(pointer, n)` with `n > 0` must be non-NULL, aligned, and no longer than an
+//!   allocation can be (`n * size_of::<T>() <= isize::MAX`), else the call is refused
+//!   before a slice is built ([`check_array`]); byte buffers of FMU states are never
+//!   sliced beyond the length of a serialized state;
 //! - converts C values to Rust values and delegates to [`Instance`].
 //!
 //! An `fmi2FMUstate` points to a boxed [`FmuState`] behind a `#[repr(C)]` header with its
@@ -28,7 +32,7 @@ use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use crate::Model;
-use crate::instance::{FmuState, Func, Instance, Status, StatusKind, panic_message};
+use crate::instance::{FmuState, Func, Instance, Status, StatusKind, panic_message, state};
 use crate::logging::{Logger, NullLogger, escape_percent};
 use crate::vars::Category;
 
@@ -48,7 +52,18 @@ pub type fmi2StatusKind = c_uint;
 
 pub const fmi2True: fmi2Boolean = 1;
 pub const fmi2False: fmi2Boolean = 0;
+const FMI2_MODEL_EXCHANGE: fmi2Type = 0;
 const FMI2_CO_SIMULATION: fmi2Type = 1;
+
+/// Why `fmi2Instantiate` refuses an `fmuType` that is neither value of `fmi2Type`. The C
+/// enum travels as an `int`; a negative one arrives here as its two's complement.
+fn fmu_type_message(fmu_type: fmi2Type) -> String {
+    let signed = fmu_type as c_int;
+    let value = if signed < 0 { format!("{fmu_type} ({signed} as a signed C int)") } else { format!("{fmu_type}") };
+    format!(
+        "argument fmuType = {value} is not an fmi2Type: expected fmi2ModelExchange = {FMI2_MODEL_EXCHANGE} or fmi2CoSimulation = {FMI2_CO_SIMULATION} (this FMU supports fmi2CoSimulation only)"
+    )
+}
 
 pub type fmi2CallbackLogger = Option<
     unsafe extern "C" fn(
@@ -214,34 +229,107 @@ unsafe fn with_instance<M: Model>(
     }
 }
 
-/// A slice from a C array; `Err` when the pointer is NULL but `n > 0`.
+/// Why a C array argument was refused before a slice was built over it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum BadArray {
+    /// NULL although its length is not 0.
+    Null,
+    /// `n * size_of::<T>()` bytes would exceed `isize::MAX`: no such array can exist (no
+    /// allocation is that large), and `slice::from_raw_parts` would be undefined behaviour.
+    TooLong { elem_size: usize, max_len: usize },
+    /// Not aligned for its element type: not an array of that type.
+    Misaligned { align: usize },
+}
+
+/// Checks what `slice::from_raw_parts(p, n)` needs and can be checked: for `n > 0`, `p` is
+/// non-NULL and aligned, and the `n` elements span at most `isize::MAX` bytes (`n = 0`
+/// always passes: no element is read, whatever `p`). That the memory really holds `n`
+/// elements is the host's contract and cannot be checked.
+fn check_array<T>(p: *const T, n: usize) -> Result<(), BadArray> {
+    if n == 0 {
+        return Ok(());
+    }
+    if p.is_null() {
+        return Err(BadArray::Null);
+    }
+    let elem_size = size_of::<T>().max(1);
+    let max_len = isize::MAX as usize / elem_size;
+    if n > max_len {
+        return Err(BadArray::TooLong { elem_size, max_len });
+    }
+    if !p.is_aligned() {
+        return Err(BadArray::Misaligned { align: align_of::<T>() });
+    }
+    Ok(())
+}
+
+/// A slice from a C array of `n` elements; `Err` (and no slice) when `n > 0` and the
+/// pointer is NULL, misaligned, or `n` elements could not fit in an allocation (see
+/// [`check_array`]).
 ///
 /// # Safety
 /// `p` is NULL or points to `n` valid elements.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Result<&'a [T], ()> {
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Result<&'a [T], BadArray> {
+    check_array(p, n)?;
     if n == 0 {
         return Ok(&[]);
     }
-    if p.is_null() {
-        return Err(());
-    }
-    // SAFETY: non-NULL and `n` elements long by the caller's contract.
+    // SAFETY: `p` is non-NULL and aligned, and `n * size_of::<T>() <= isize::MAX` (checked
+    // just above); that `p` points to `n` initialized elements that are not written during
+    // the call is the caller's contract (the host's, by the FMI function's signature).
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
 }
 
-/// A mutable slice from a C array; `Err` when the pointer is NULL but `n > 0`.
+/// A mutable slice from a C array of `n` elements; `Err` (and no slice) as for [`slice`].
 ///
 /// # Safety
 /// `p` is NULL or points to `n` valid, writable elements not aliased elsewhere.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Result<&'a mut [T], ()> {
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Result<&'a mut [T], BadArray> {
+    check_array(p.cast_const(), n)?;
     if n == 0 {
         return Ok(&mut []);
     }
-    if p.is_null() {
-        return Err(());
-    }
-    // SAFETY: non-NULL, `n` writable elements, unaliased, by the caller's contract.
+    // SAFETY: `p` is non-NULL and aligned, and `n * size_of::<T>() <= isize::MAX` (checked
+    // just above); that `p` points to `n` writable elements not accessed through another
+    // pointer during the call is the caller's contract (the host's).
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// Refuses a call whose array argument `arg` (of `n` elements of C type `ty`, at `p`)
+/// failed [`check_array`], naming the argument, the length and the limit that was broken.
+fn bad_array<M: Model>(
+    inst: &mut Instance<M>,
+    f: Func,
+    arg: &str,
+    ty: &str,
+    p: *const (),
+    n: usize,
+    why: BadArray,
+) -> Status {
+    let msg = match why {
+        BadArray::Null => format!("argument {arg} is NULL although its length is {n}"),
+        BadArray::TooLong { elem_size, max_len } => format!(
+            "argument {arg} has length {n}, but {n} elements of {ty} ({elem_size} byte{} each) would span more than isize::MAX = {} bytes, which no array can (at most {max_len} elements): refused before reading it",
+            if elem_size == 1 { "" } else { "s" },
+            isize::MAX
+        ),
+        BadArray::Misaligned { align } => {
+            format!("argument {arg} = {p:p} is not aligned for {ty} (alignment {align} bytes): not an array of {ty}")
+        }
+    };
+    inst.refuse(f, &msg)
+}
+
+/// `$build($p, $n)` ([`slice`] or [`slice_mut`]), or return the refusal of [`bad_array`]
+/// for argument `$arg` of C type `$ty`. Use inside an `unsafe` block whose contract covers
+/// `$p` and `$n`.
+macro_rules! array_arg {
+    ($inst:expr, $f:expr, $build:ident($p:expr, $n:expr), $arg:expr, $ty:expr) => {
+        match $build($p, $n) {
+            Ok(s) => s,
+            Err(why) => return bad_array($inst, $f, $arg, $ty, $p.cast::<()>() as *const (), $n, why),
+        }
+    };
 }
 
 fn null_arg<M: Model>(inst: &mut Instance<M>, f: Func, arg: &str, n: usize) -> Status {
@@ -302,6 +390,11 @@ pub unsafe fn instantiate<M: Model>(
             Ok(None) => return refuse(logger.as_ref(), "argument instanceName is NULL".into()),
             Err(e) => return refuse(logger.as_ref(), format!("argument instanceName is {e}")),
         };
+        // fmi2Type has two values; anything else is refused here, with the value, before
+        // the instance sees only "Co-Simulation or not".
+        if fmu_type != FMI2_MODEL_EXCHANGE && fmu_type != FMI2_CO_SIMULATION {
+            return refuse(logger.as_ref(), fmu_type_message(fmu_type));
+        }
         // SAFETY: NULL or NUL-terminated, by the caller's contract.
         let guid = match unsafe { opt_str(guid) } {
             Ok(Some(g)) => g,
@@ -375,7 +468,7 @@ pub unsafe fn set_debug_logging<M: Model>(
     // SAFETY: see the function's contract.
     unsafe {
         with_instance::<M>(c, F, |inst| {
-            let Ok(list) = slice(categories, n) else { return null_arg(inst, F, "categories", n) };
+            let list = array_arg!(inst, F, slice(categories, n), "categories", "fmi2String");
             let mut names: Vec<&str> = Vec::with_capacity(n);
             for (i, &p) in list.iter().enumerate() {
                 match opt_str(p) {
@@ -432,7 +525,8 @@ pub unsafe fn simple<M: Model>(c: fmi2Component, f: Func) -> fmi2Status {
 macro_rules! getter {
     ($fname:ident, $func:expr, $t:ty, $method:ident) => {
         /// # Safety
-        /// `c` as in [`with_instance`]; `vr` and `value` are NULL or point to `nvr` elements.
+        /// `c` as in [`with_instance`]; `vr` and `value` are NULL or point to `nvr` elements
+        /// (counts and pointers that [`check_array`] refuses are refused before any use).
         pub unsafe fn $fname<M: Model>(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
@@ -443,8 +537,8 @@ macro_rules! getter {
             // SAFETY: see the function's contract.
             unsafe {
                 with_instance::<M>(c, F, |inst| {
-                    let Ok(vrs) = slice(vr, nvr) else { return null_arg(inst, F, "vr", nvr) };
-                    let Ok(out) = slice_mut(value, nvr) else { return null_arg(inst, F, "value", nvr) };
+                    let vrs = array_arg!(inst, F, slice(vr, nvr), "vr", "fmi2ValueReference");
+                    let out = array_arg!(inst, F, slice_mut(value, nvr), "value", stringify!($t));
                     inst.$method(vrs, out)
                 })
             }
@@ -455,7 +549,8 @@ macro_rules! getter {
 macro_rules! setter {
     ($fname:ident, $func:expr, $t:ty, $method:ident) => {
         /// # Safety
-        /// `c` as in [`with_instance`]; `vr` and `value` are NULL or point to `nvr` elements.
+        /// `c` as in [`with_instance`]; `vr` and `value` are NULL or point to `nvr` elements
+        /// (counts and pointers that [`check_array`] refuses are refused before any use).
         pub unsafe fn $fname<M: Model>(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
@@ -466,8 +561,8 @@ macro_rules! setter {
             // SAFETY: see the function's contract.
             unsafe {
                 with_instance::<M>(c, F, |inst| {
-                    let Ok(vrs) = slice(vr, nvr) else { return null_arg(inst, F, "vr", nvr) };
-                    let Ok(vals) = slice(value, nvr) else { return null_arg(inst, F, "value", nvr) };
+                    let vrs = array_arg!(inst, F, slice(vr, nvr), "vr", "fmi2ValueReference");
+                    let vals = array_arg!(inst, F, slice(value, nvr), "value", stringify!($t));
                     inst.$method(vrs, vals)
                 })
             }
@@ -494,10 +589,9 @@ pub unsafe fn get_string<M: Model>(
     // SAFETY: see the function's contract.
     unsafe {
         with_instance::<M>(c, F, |inst| {
-            let Ok(vrs) = slice(vr, nvr) else { return null_arg(inst, F, "vr", nvr) };
-            if slice_mut(value, nvr).is_err() {
-                return null_arg(inst, F, "value", nvr);
-            }
+            let vrs = array_arg!(inst, F, slice(vr, nvr), "vr", "fmi2ValueReference");
+            // Checked like every array, but never written: this FMU has no String variables.
+            let _ = array_arg!(inst, F, slice_mut(value, nvr), "value", "fmi2String");
             inst.get_string_count(vrs)
         })
     }
@@ -515,10 +609,9 @@ pub unsafe fn set_string<M: Model>(
     // SAFETY: see the function's contract.
     unsafe {
         with_instance::<M>(c, F, |inst| {
-            let Ok(vrs) = slice(vr, nvr) else { return null_arg(inst, F, "vr", nvr) };
-            if slice(value, nvr).is_err() {
-                return null_arg(inst, F, "value", nvr);
-            }
+            let vrs = array_arg!(inst, F, slice(vr, nvr), "vr", "fmi2ValueReference");
+            // Checked like every array, but never read: this FMU has no String variables.
+            let _ = array_arg!(inst, F, slice(value, nvr), "value", "fmi2String");
             inst.set_string_count(vrs)
         })
     }
@@ -538,7 +631,7 @@ pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, 
     // SAFETY: see the function's contract.
     unsafe {
         with_instance::<M>(c, F, |inst| {
-            let Ok(out) = slice_mut(value, 1) else { return null_arg(inst, F, "value", 1) };
+            let out = array_arg!(inst, F, slice_mut(value, 1), "value", "fmi2Real");
             match inst.get_real_status(StatusKind::from_raw(kind as i32)) {
                 Ok(v) => {
                     out[0] = v;
@@ -561,7 +654,7 @@ pub unsafe fn get_boolean_status<M: Model>(
     // SAFETY: see the function's contract.
     unsafe {
         with_instance::<M>(c, F, |inst| {
-            let Ok(out) = slice_mut(value, 1) else { return null_arg(inst, F, "value", 1) };
+            let out = array_arg!(inst, F, slice_mut(value, 1), "value", "fmi2Boolean");
             match inst.get_boolean_status(StatusKind::from_raw(kind as i32)) {
                 Ok(v) => {
                     out[0] = if v { fmi2True } else { fmi2False };
@@ -781,7 +874,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, s: fmi2FMUst
 ///
 /// # Safety
 /// `c` as in [`with_instance`]; `s` as in [`state_mut`]; `buffer` NULL or `size` writable
-/// bytes.
+/// bytes (only the first `min(size, serialized size)` are ever touched).
 pub unsafe fn serialize_fmu_state<M: Model>(
     c: fmi2Component,
     s: fmi2FMUstate,
@@ -799,9 +892,15 @@ pub unsafe fn serialize_fmu_state<M: Model>(
                 Ok(state) => state,
                 Err(st) => return st,
             };
-            let Ok(out) = slice_mut(buffer.cast::<u8>(), size) else {
-                return null_arg(inst, F, "serializedState", size);
-            };
+            let buffer = buffer.cast::<u8>();
+            if let Err(why) = check_array(buffer.cast_const(), size) {
+                return bad_array(inst, F, "serializedState", "fmi2Byte", buffer.cast_const().cast(), size, why);
+            }
+            // Exactly `need` bytes are written (a smaller `size` is refused inside), so the
+            // slice spans at most those: a `size` beyond the real buffer cannot make a
+            // slice that reaches past it.
+            let need = state::serialized_size::<M>(inst.guid());
+            let out = array_arg!(inst, F, slice_mut(buffer, size.min(need)), "serializedState", "fmi2Byte");
             inst.serialize_fmu_state(state, out)
         })
     }
@@ -812,8 +911,8 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 /// `fmi2GetFMUstate`), and only once the bytes have been validated.
 ///
 /// # Safety
-/// `c` as in [`with_instance`]; `buffer` NULL or `size` readable bytes; `s` as in
-/// [`get_fmu_state`].
+/// `c` as in [`with_instance`]; `buffer` NULL or `size` readable bytes (at most the first
+/// serialized-state length of them are read); `s` as in [`get_fmu_state`].
 pub unsafe fn deserialize_fmu_state<M: Model>(
     c: fmi2Component,
     buffer: *const fmi2Byte,
@@ -827,9 +926,22 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
             if let Err(st) = inst.state_guard(F) {
                 return st;
             }
-            let Ok(bytes) = slice(buffer.cast::<u8>(), size) else {
-                return null_arg(inst, F, "serializedState", size);
-            };
+            let buffer = buffer.cast::<u8>();
+            if let Err(why) = check_array(buffer, size) {
+                return bad_array(inst, F, "serializedState", "fmi2Byte", buffer.cast(), size, why);
+            }
+            // Every serialized state of this FMU has exactly `expected` bytes. A longer
+            // `size` is refused here, reading only the first `expected` bytes (for the
+            // diagnosis: whose state they are), so that no slice is built over more bytes
+            // than a state has: a `size` up to isize::MAX passes `check_array` but need
+            // not be the real length of the buffer.
+            let expected = state::serialized_size::<M>(inst.guid());
+            if size > expected {
+                let head = array_arg!(inst, F, slice(buffer, expected), "serializedState", "fmi2Byte");
+                let why = state::length_message::<M>(size, head, expected, inst.guid());
+                return inst.refuse(F, &format!("argument serializedState (size = {size}) refused: {why}"));
+            }
+            let bytes = array_arg!(inst, F, slice(buffer, size), "serializedState", "fmi2Byte");
             let Some(slot) = s.as_mut() else {
                 return inst.refuse(
                     F,
@@ -899,11 +1011,27 @@ pub unsafe fn model_exchange_only<M: Model>(c: fmi2Component, name: &str) -> fmi
     }
 }
 
-/// Exports every FMI 2.0 function for the model type `$model`. Use once, at the root of a
-/// model crate built as a `cdylib`.
+/// Defines every FMI 2.0 function for the model type `$model` in a module `fmi2_exports`.
+/// Use once, at the root of a model crate.
+///
+/// - `export_fmi2!(Model)`: the functions are `#[no_mangle]`, i.e. the `fmi2*` symbols of
+///   whatever links the crate. Only for a crate that is nothing but a `cdylib` (the
+///   benchmarks' do-nothing FMUs).
+/// - `export_fmi2!(Model, unmangled_if = <cfg predicate>)`, e.g.
+///   `unmangled_if = feature = "export-symbols"`: `#[no_mangle]` only where the predicate
+///   holds in the invoking crate; elsewhere the same `extern "C"` functions have mangled
+///   names (callable as `crate::fmi2_exports::fmi2DoStep`, as the tests and fuzz targets
+///   do). A model crate that is also linked as an rlib must use this form: two rlibs that
+///   both define unmangled `fmi2GetReal` and the rest give any binary that links both one
+///   definition per symbol, picked by the linker, so calls through one crate's path would
+///   run the other model. `packaging` enables the feature only in the build of the
+///   `cdylib` it packages (see `packaging::cargo::build_libraries`).
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
+        $crate::export_fmi2!($model, unmangled_if = all());
+    };
+    ($model:ty, unmangled_if = $unmangled:meta) => {
         pub mod fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
             use super::*;
@@ -911,15 +1039,15 @@ macro_rules! export_fmi2 {
             use $crate::instance::Func;
             type M = $model;
 
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub extern "C" fn fmi2GetTypesPlatform() -> fmi2String {
                 get_types_platform()
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub extern "C" fn fmi2GetVersion() -> fmi2String {
                 get_version()
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetDebugLogging(
                 c: fmi2Component,
                 on: fmi2Boolean,
@@ -929,7 +1057,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { set_debug_logging::<M>(c, on, n, cats) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2Instantiate(
                 name: fmi2String,
                 ty: fmi2Type,
@@ -942,12 +1070,12 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { instantiate::<M>(name, ty, guid, res, functions, visible, logging_on) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { free_instance::<M>(c) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetupExperiment(
                 c: fmi2Component,
                 tol_defined: fmi2Boolean,
@@ -959,27 +1087,27 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { simple::<M>(c, Func::EnterInitializationMode) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { simple::<M>(c, Func::ExitInitializationMode) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { simple::<M>(c, Func::Terminate) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { simple::<M>(c, Func::Reset) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetReal(
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
@@ -989,7 +1117,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { get_real::<M>(c, vr, n, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetInteger(
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
@@ -999,7 +1127,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { get_integer::<M>(c, vr, n, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetBoolean(
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
@@ -1009,7 +1137,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { get_boolean::<M>(c, vr, n, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetString(
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
@@ -1019,7 +1147,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { get_string::<M>(c, vr, n, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetReal(
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
@@ -1029,7 +1157,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { set_real::<M>(c, vr, n, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetInteger(
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
@@ -1039,7 +1167,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { set_integer::<M>(c, vr, n, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetBoolean(
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
@@ -1049,7 +1177,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { set_boolean::<M>(c, vr, n, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetString(
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
@@ -1059,22 +1187,22 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { set_string::<M>(c, vr, n, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { get_fmu_state::<M>(c, s) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { set_fmu_state::<M>(c, s) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { free_fmu_state::<M>(c, s) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
                 c: fmi2Component,
                 s: fmi2FMUstate,
@@ -1083,7 +1211,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { serialized_fmu_state_size::<M>(c, s, n) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(
                 c: fmi2Component,
                 s: fmi2FMUstate,
@@ -1093,7 +1221,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { serialize_fmu_state::<M>(c, s, b, n) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 c: fmi2Component,
                 b: *const fmi2Byte,
@@ -1103,7 +1231,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { deserialize_fmu_state::<M>(c, b, n, s) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 c: fmi2Component,
                 _u: *const fmi2ValueReference,
@@ -1116,7 +1244,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { unsupported::<M>(c, Func::GetDirectionalDerivative, "providesDirectionalDerivative is false") }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
                 c: fmi2Component,
                 _vr: *const fmi2ValueReference,
@@ -1133,7 +1261,7 @@ macro_rules! export_fmi2 {
                     )
                 }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
                 c: fmi2Component,
                 _vr: *const fmi2ValueReference,
@@ -1144,7 +1272,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { unsupported::<M>(c, Func::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0") }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2DoStep(
                 c: fmi2Component,
                 t: fmi2Real,
@@ -1154,12 +1282,12 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { do_step::<M>(c, t, h, no_set_prior) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { simple::<M>(c, Func::CancelStep) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetStatus(
                 c: fmi2Component,
                 k: fmi2StatusKind,
@@ -1168,7 +1296,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { get_other_status::<M>(c, Func::GetStatus, k) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetRealStatus(
                 c: fmi2Component,
                 k: fmi2StatusKind,
@@ -1177,7 +1305,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { get_real_status::<M>(c, k, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetIntegerStatus(
                 c: fmi2Component,
                 k: fmi2StatusKind,
@@ -1186,7 +1314,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { get_other_status::<M>(c, Func::GetIntegerStatus, k) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetBooleanStatus(
                 c: fmi2Component,
                 k: fmi2StatusKind,
@@ -1195,7 +1323,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { get_boolean_status::<M>(c, k, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetStringStatus(
                 c: fmi2Component,
                 k: fmi2StatusKind,
@@ -1207,22 +1335,22 @@ macro_rules! export_fmi2 {
 
             // Model Exchange symbols: exported so that loaders which resolve every FMI 2
             // symbol accept the library (FMPy#735, PyFMI#240); each refuses with a log line.
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { model_exchange_only::<M>(c, "fmi2EnterEventMode") }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, _e: *mut fmi2EventInfo) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { model_exchange_only::<M>(c, "fmi2NewDiscreteStates") }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { model_exchange_only::<M>(c, "fmi2EnterContinuousTimeMode") }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
                 c: fmi2Component,
                 _no_set_prior: fmi2Boolean,
@@ -1232,12 +1360,12 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { model_exchange_only::<M>(c, "fmi2CompletedIntegratorStep") }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, _t: fmi2Real) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { model_exchange_only::<M>(c, "fmi2SetTime") }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetContinuousStates(
                 c: fmi2Component,
                 _x: *const fmi2Real,
@@ -1246,12 +1374,12 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { model_exchange_only::<M>(c, "fmi2SetContinuousStates") }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, _dx: *mut fmi2Real, _n: usize) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { model_exchange_only::<M>(c, "fmi2GetDerivatives") }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetEventIndicators(
                 c: fmi2Component,
                 _z: *mut fmi2Real,
@@ -1260,7 +1388,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { model_exchange_only::<M>(c, "fmi2GetEventIndicators") }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetContinuousStates(
                 c: fmi2Component,
                 _x: *mut fmi2Real,
@@ -1269,7 +1397,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { model_exchange_only::<M>(c, "fmi2GetContinuousStates") }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
                 c: fmi2Component,
                 _x: *mut fmi2Real,
@@ -1280,4 +1408,44 @@ macro_rules! export_fmi2 {
             }
         }
     };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn check_array_allows_what_from_raw_parts_allows() {
+        let a = [0u32; 2];
+        let p = a.as_ptr();
+        let null = std::ptr::null::<u32>();
+        assert_eq!(check_array(null, 0), Ok(()), "no element: any pointer");
+        assert_eq!(check_array(p, 0), Ok(()));
+        assert_eq!(check_array(null, 1), Err(BadArray::Null));
+        let max_len = isize::MAX as usize / 4;
+        assert_eq!(check_array(p, max_len), Ok(()), "the largest count that may exist");
+        assert_eq!(check_array(p, max_len + 1), Err(BadArray::TooLong { elem_size: 4, max_len }));
+        assert_eq!(check_array(p, usize::MAX), Err(BadArray::TooLong { elem_size: 4, max_len }));
+        assert_eq!(check_array(null, usize::MAX), Err(BadArray::Null), "NULL is reported first");
+        let b = [0u8; 1];
+        assert_eq!(check_array(b.as_ptr(), isize::MAX as usize), Ok(()));
+        let max_len = isize::MAX as usize;
+        assert_eq!(check_array(b.as_ptr(), max_len + 1), Err(BadArray::TooLong { elem_size: 1, max_len }));
+        let odd = p.cast::<u8>().wrapping_add(1).cast::<u32>();
+        assert_eq!(check_array(odd, 1), Err(BadArray::Misaligned { align: 4 }));
+    }
+
+    #[test]
+    fn fmu_type_message_names_the_argument_the_expected_and_the_actual_value() {
+        let m = fmu_type_message(2);
+        assert_eq!(
+            m,
+            "argument fmuType = 2 is not an fmi2Type: expected fmi2ModelExchange = 0 or fmi2CoSimulation = 1 (this FMU supports fmi2CoSimulation only)"
+        );
+        assert!(
+            fmu_type_message(-1i32 as fmi2Type)
+                .starts_with("argument fmuType = 4294967295 (-1 as a signed C int) is not")
+        );
+        assert!(fmu_type_message(42).starts_with("argument fmuType = 42 is not an fmi2Type"));
+    }
 }

@@ -325,10 +325,10 @@ pub fn serialize<M: Model>(s: &FmuState<M>, guid: &str, out: &mut [u8]) -> Resul
     Ok(size)
 }
 
-/// What is wrong with a serialized state of the wrong length, with what the header tells
-/// about where it came from.
-fn length_message<M: Model>(bytes: &[u8], expected: usize, guid: &str) -> String {
-    let n = bytes.len();
+/// What is wrong with `n` serialized bytes of the wrong length (`n != expected`), with what
+/// the header tells about where they came from; `head` is the start of the bytes (all of
+/// them, or the first `expected` when there are more: the C layer reads no further).
+pub(crate) fn length_message<M: Model>(n: usize, head: &[u8], expected: usize, guid: &str) -> String {
     let what = if n < expected { "truncated" } else { "too long" };
     let mut msg = format!(
         "{what}: {n} bytes, but a serialized state of {} (format version {FORMAT_VERSION}, {} variables, {} states) has exactly {expected} bytes",
@@ -336,7 +336,7 @@ fn length_message<M: Model>(bytes: &[u8], expected: usize, guid: &str) -> String
         M::variables().len(),
         M::state_names().len()
     );
-    let mut r = Reader { bytes, pos: 0 };
+    let mut r = Reader { bytes: head, pos: 0 };
     match r.take(8, "magic") {
         Err(_) => {}
         Ok(m) if m != MAGIC => msg.push_str(&format!(
@@ -392,7 +392,7 @@ pub fn deserialize<M: Model>(bytes: &[u8], guid: &str) -> Result<FmuState<M>, St
     let id = M::INFO.model_identifier;
     let expected = serialized_size::<M>(guid);
     if bytes.len() != expected {
-        return Err(length_message::<M>(bytes, expected, guid));
+        return Err(length_message::<M>(bytes.len(), bytes, expected, guid));
     }
     let (body, stored) = bytes.split_at(expected - CHECKSUM_LEN);
     let computed = Sha256::digest(body);

@@ -735,6 +735,90 @@ mod c_layer {
         }
     }
 
+    /// Counts whose arrays cannot exist (`n * size_of::<T>() > isize::MAX`) are refused
+    /// before a slice is built; byte buffers are never sliced beyond one state's length.
+    #[test]
+    fn c_layer_refuses_impossible_counts_and_slices_no_more_than_a_state() {
+        let (c, log) = component::<Toy>();
+        let expect = |status: u32, text: &str| {
+            assert_eq!(status, ERROR, "{text}");
+            let msg = last_error(&log);
+            assert!(msg.contains(text), "expected \"{text}\" in: {msg}");
+        };
+        let huge = usize::MAX / 2;
+        // SAFETY: every pointer is a live component, a state it returned or a local; the
+        // counts beyond a local's length are refused before anything is read or written.
+        unsafe {
+            let vr = [Y];
+            let mut v = [7.5];
+            expect(
+                ffi::get_real::<Toy>(c, vr.as_ptr(), huge, v.as_mut_ptr()),
+                &format!(
+                    "fmi2GetReal: argument vr has length {huge}, but {huge} elements of fmi2ValueReference (4 bytes each) would span more than isize::MAX"
+                ),
+            );
+            assert_eq!(v[0], 7.5, "nothing written");
+            // The smallest count refused for 4-byte elements (vr is checked first).
+            let n = isize::MAX as usize / 4 + 1;
+            expect(
+                ffi::set_real::<Toy>(c, vr.as_ptr(), n, v.as_ptr()),
+                &format!("at most {} elements", isize::MAX as usize / 4),
+            );
+            let cats = [c"logEvents".as_ptr()];
+            expect(
+                ffi::set_debug_logging::<Toy>(c, 1, isize::MAX as usize / 8 + 1, cats.as_ptr()),
+                "argument categories has length 1152921504606846976, but 1152921504606846976 elements of fmi2String (8 bytes each)",
+            );
+            let mut misaligned = [0.0f64; 2];
+            let p = misaligned.as_mut_ptr().cast::<u8>().add(1).cast::<f64>();
+            expect(ffi::get_real::<Toy>(c, vr.as_ptr(), 1, p), "is not aligned for fmi2Real (alignment 8 bytes)");
+            assert_eq!(misaligned, [0.0; 2], "nothing written");
+
+            let mut s: fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!(ffi::simple::<Toy>(c, Func::Reset), OK);
+            assert_eq!(ffi::get_fmu_state::<Toy>(c, &mut s), OK);
+            let mut size = 0usize;
+            assert_eq!(ffi::serialized_fmu_state_size::<Toy>(c, s, &mut size), OK);
+            let mut buf = vec![0u8; size];
+            // A declared size far beyond the buffer: only the state's bytes are sliced.
+            assert_eq!(ffi::serialize_fmu_state::<Toy>(c, s, buf.as_mut_ptr().cast(), huge), OK);
+            let mut exact = vec![0u8; size];
+            assert_eq!(ffi::serialize_fmu_state::<Toy>(c, s, exact.as_mut_ptr().cast(), size), OK);
+            assert_eq!(buf, exact);
+            expect(
+                ffi::serialize_fmu_state::<Toy>(c, s, buf.as_mut_ptr().cast(), usize::MAX),
+                "argument serializedState has length 18446744073709551615, but 18446744073709551615 elements of fmi2Byte (1 byte each)",
+            );
+            assert_eq!(buf, exact, "nothing written");
+            let mut d: fmi2FMUstate = std::ptr::null_mut();
+            expect(
+                ffi::deserialize_fmu_state::<Toy>(c, buf.as_ptr().cast(), huge, &mut d),
+                &format!(
+                    "fmi2DeSerializeFMUstate: argument serializedState (size = {huge}) refused: too long: {huge} bytes, but a serialized state of Osc"
+                ),
+            );
+            expect(
+                ffi::deserialize_fmu_state::<Toy>(c, buf.as_ptr().cast(), huge + 1, &mut d),
+                "elements of fmi2Byte (1 byte each) would span more than isize::MAX",
+            );
+            assert!(d.is_null(), "nothing allocated for refused sizes");
+            // The refusal of a longer buffer still says whose state it holds.
+            let (mut other, _) = initialized::<OtherModel>();
+            let theirs = other.get_fmu_state().unwrap();
+            let bytes = serialized(&mut other, &theirs);
+            assert!(bytes.len() > size);
+            expect(
+                ffi::deserialize_fmu_state::<Toy>(c, bytes.as_ptr().cast(), bytes.len(), &mut d),
+                &format!("they hold a state of OtherModel with GUID {}", other.guid()),
+            );
+            assert_eq!(ffi::simple::<Toy>(c, Func::Reset), OK);
+            assert_eq!(ffi::deserialize_fmu_state::<Toy>(c, buf.as_ptr().cast(), size, &mut d), OK);
+            assert_eq!(ffi::free_fmu_state::<Toy>(c, &mut d), OK);
+            assert_eq!(ffi::free_fmu_state::<Toy>(c, &mut s), OK);
+            ffi::free_instance::<Toy>(c);
+        }
+    }
+
     #[test]
     fn c_layer_refuses_state_functions_without_the_capability() {
         let (c, log) = component::<NoState>();

@@ -17,7 +17,9 @@
 //! The logger is the strict C logger of `src/logger.c`.
 //!
 //! The harnesses never pass what the standard makes undefined: pointers to freed
-//! components or states, or arrays shorter than their length argument.
+//! components or states, or arrays shorter than their length argument, except for counts
+//! no array can have (`n * size_of::<T>() > isize::MAX`), which the FMU must refuse before
+//! building a slice (`fmi2GetReal`, `fmi2SetReal` with `n = SIZE_MAX / 2`).
 
 use std::ffi::{CStr, CString, c_char, c_uint, c_void};
 
@@ -415,6 +417,18 @@ impl Session<'_, '_> {
         if self.r.u8().is_multiple_of(8) { std::ptr::null_mut() } else { v.as_mut_ptr() }
     }
 
+    /// A value-reference array pointer as [`Session::ptr`] (from the same input byte), and
+    /// the count to pass with it: the length, or, when the byte is 255, `SIZE_MAX / 2`: a
+    /// count no array of `fmi2ValueReference` can have (more than `isize::MAX` bytes),
+    /// which the FMU must refuse with fmi2Error before reading or writing any element.
+    fn vrs_ptr_and_count(&mut self, vrs: &[fmi2ValueReference]) -> (*const fmi2ValueReference, usize) {
+        match self.r.u8() {
+            b if b.is_multiple_of(8) => (std::ptr::null(), vrs.len()),
+            255 => (vrs.as_ptr(), usize::MAX / 2),
+            _ => (vrs.as_ptr(), vrs.len()),
+        }
+    }
+
     fn free_token(&mut self) -> Option<usize> {
         let t = self.tokens_used.iter().position(|u| !u)?;
         self.tokens_used[t] = true;
@@ -427,7 +441,8 @@ impl Session<'_, '_> {
             ops += 1;
             let op = self.r.u8() % 26;
             // SAFETY (every call below): the component is NULL or live, states are live
-            // states of this FMU, and every non-NULL array has the length passed with it.
+            // states of this FMU, and every non-NULL array has the length passed with it
+            // (or a length no array can have, refused before any element is touched).
             unsafe { self.op(op) };
         }
     }
@@ -480,15 +495,20 @@ impl Session<'_, '_> {
                 let c = self.comp();
                 let vrs = self.vrs();
                 let vals: Vec<f64> = (0..vrs.len()).map(|_| value(&mut self.r)).collect();
-                let (pv, px) = (self.ptr(&vrs), self.ptr(&vals));
-                status(unsafe { (api.set_real)(c, pv, vrs.len(), px) }, "fmi2SetReal");
+                let ((pv, n), px) = (self.vrs_ptr_and_count(&vrs), self.ptr(&vals));
+                let st = status(unsafe { (api.set_real)(c, pv, n, px) }, "fmi2SetReal");
+                ensure!(n == vrs.len() || st == ERROR, "fmi2SetReal with n = {n} returned {st}");
             }
             9 => {
                 let c = self.comp();
                 let vrs = self.vrs();
                 let mut out = vec![f64::from_bits(0x7ff8_dead_beef_0000); vrs.len()];
-                let (pv, px) = (self.ptr(&vrs), self.ptr_mut(&mut out));
-                let st = status(unsafe { (api.get_real)(c, pv, vrs.len(), px) }, "fmi2GetReal");
+                let ((pv, n), px) = (self.vrs_ptr_and_count(&vrs), self.ptr_mut(&mut out));
+                let st = status(unsafe { (api.get_real)(c, pv, n, px) }, "fmi2GetReal");
+                ensure!(
+                    n == vrs.len() || (st == ERROR && out.iter().all(|x| x.to_bits() == 0x7ff8_dead_beef_0000)),
+                    "fmi2GetReal with n = {n} returned {st} or wrote {out:?}"
+                );
                 if st == OK {
                     // Every value the FMU holds is finite: inputs and parameters are checked
                     // when set, outputs when computed.

@@ -82,46 +82,90 @@ pub fn host_platform() -> Result<(&'static str, &'static str), String> {
     }
 }
 
-/// Builds the shared libraries of `specs` with
-/// `cargo build --release --lib -p <package>...` in the workspace, and returns the path of
-/// each library by lib name, as Cargo reports it (so the target directory and its layout
-/// are Cargo's own).
-pub fn build_libraries(ws: &Workspace, specs: &[FmuSpec]) -> Result<BTreeMap<&'static str, PathBuf>, String> {
-    let (_, ext) = host_platform()?;
-    let mut cmd = Command::new(cargo());
-    cmd.args(["build", "--release", "--lib", "--message-format=json-render-diagnostics"]);
-    for s in specs {
-        cmd.args(["-p", s.package]);
-    }
-    let out = cmd
+/// The Cargo feature of a model crate that gives its `fmi2*` functions their unmangled C
+/// names (`fmu_runtime::export_fmi2!(Model, unmangled_if = feature = "export-symbols")`).
+///
+/// Enabled only on the command line of the one-package builds of [`build_libraries`],
+/// never in a manifest: Cargo unifies the features of a package within one build, so a
+/// dependency that enabled it would put unmangled `fmi2*` symbols into the rlib of every
+/// build of the workspace, and every binary linking two model crates (tests, benches, this
+/// packager) would get two definitions of each symbol, one of them chosen by the linker.
+pub const EXPORT_FEATURE: &str = "export-symbols";
+
+/// The features each package of the workspace declares, from `cargo metadata`.
+fn declared_features(ws: &Workspace) -> Result<BTreeMap<String, Vec<String>>, String> {
+    let out = Command::new(cargo())
+        .args(["metadata", "--format-version", "1", "--no-deps", "--offline"])
         .current_dir(&ws.root)
         .stderr(Stdio::inherit())
         .output()
         .map_err(|e| format!("cannot run {}: {e}", cargo().display()))?;
     if !out.status.success() {
-        return Err(format!("cargo build of the FMU libraries failed ({})", out.status));
+        return Err(format!("cargo metadata failed ({})", out.status));
     }
+    let meta: Value =
+        serde_json::from_slice(&out.stdout).map_err(|e| format!("cargo metadata printed no JSON: {e}"))?;
+    let packages = meta.get("packages").and_then(Value::as_array).ok_or("cargo metadata lists no packages")?;
+    Ok(packages
+        .iter()
+        .filter_map(|p| {
+            let name = p.get("name")?.as_str()?.to_owned();
+            let features = p.get("features")?.as_object()?.keys().cloned().collect();
+            Some((name, features))
+        })
+        .collect())
+}
+
+/// Builds the shared library of each of `specs` with
+/// `cargo rustc --release --lib -p <package> --crate-type cdylib [--features export-symbols]`
+/// (one build per package, so that the feature [`EXPORT_FEATURE`], when the package
+/// declares it, is enabled for that package alone and only for the `cdylib`: the rlib that
+/// the rest of the workspace links keeps mangled names), and returns the path of each
+/// library by lib name, as Cargo reports it (so the target directory and its layout are
+/// Cargo's own).
+///
+/// A cdylib has no hash in its file name, so the package must not list `cdylib` in its
+/// `crate-type` unless the library is only ever built this way (a normal build would write
+/// a library without the feature to the same path).
+pub fn build_libraries(ws: &Workspace, specs: &[FmuSpec]) -> Result<BTreeMap<&'static str, PathBuf>, String> {
+    let (_, ext) = host_platform()?;
+    let features = declared_features(ws)?;
     let mut libs = BTreeMap::new();
-    for line in out.stdout.split(|b| *b == b'\n').filter(|l| !l.is_empty()) {
-        let Ok(msg) = serde_json::from_slice::<Value>(line) else { continue };
-        if msg.get("reason").and_then(Value::as_str) != Some("compiler-artifact") {
-            continue;
+    for s in specs {
+        let mut cmd = Command::new(cargo());
+        cmd.args(["rustc", "--release", "--lib", "--crate-type", "cdylib", "--message-format=json-render-diagnostics"]);
+        cmd.args(["-p", s.package]);
+        if features.get(s.package).is_some_and(|f| f.iter().any(|f| f == EXPORT_FEATURE)) {
+            cmd.args(["--features", EXPORT_FEATURE]);
         }
-        let Some(name) = msg.pointer("/target/name").and_then(Value::as_str) else { continue };
-        let Some(spec) = specs.iter().find(|s| s.lib_name == name) else { continue };
-        let files = msg.get("filenames").and_then(Value::as_array).into_iter().flatten();
-        for f in files.filter_map(Value::as_str).map(PathBuf::from) {
-            if f.extension().is_some_and(|e| e == ext) {
-                libs.insert(spec.lib_name, f);
+        let out = cmd
+            .current_dir(&ws.root)
+            .stderr(Stdio::inherit())
+            .output()
+            .map_err(|e| format!("cannot run {}: {e}", cargo().display()))?;
+        if !out.status.success() {
+            return Err(format!(
+                "cargo rustc of the FMU library {} (package {}) failed ({})",
+                s.lib_name, s.package, out.status
+            ));
+        }
+        for line in out.stdout.split(|b| *b == b'\n').filter(|l| !l.is_empty()) {
+            let Ok(msg) = serde_json::from_slice::<Value>(line) else { continue };
+            if msg.get("reason").and_then(Value::as_str) != Some("compiler-artifact") {
+                continue;
+            }
+            if msg.pointer("/target/name").and_then(Value::as_str) != Some(s.lib_name) {
+                continue;
+            }
+            let files = msg.get("filenames").and_then(Value::as_array).into_iter().flatten();
+            for f in files.filter_map(Value::as_str).map(PathBuf::from) {
+                if f.extension().is_some_and(|e| e == ext) {
+                    libs.insert(s.lib_name, f);
+                }
             }
         }
-    }
-    for s in specs {
         if !libs.contains_key(s.lib_name) {
-            return Err(format!(
-                "cargo built no .{ext} for {} (package {}): is its crate-type cdylib?",
-                s.lib_name, s.package
-            ));
+            return Err(format!("cargo built no .{ext} for {} (package {})", s.lib_name, s.package));
         }
     }
     Ok(libs)

@@ -10,7 +10,8 @@ pub struct FmuSpec {
     /// `modelIdentifier`: the name of the `.fmu`, of the library inside `binaries/` and of
     /// the checked-in `modelDescription/<ModelIdentifier>.xml`.
     pub model_identifier: &'static str,
-    /// The Cargo package that builds the shared library (`cargo build -p <package>`).
+    /// The Cargo package that builds the shared library (`cargo rustc -p <package> --crate-type cdylib`,
+    /// see [`crate::cargo::build_libraries`]).
     pub package: &'static str,
     /// The `[lib] name` of that package: Cargo writes `lib<lib_name>.so` on Linux.
     pub lib_name: &'static str,

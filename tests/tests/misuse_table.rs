@@ -631,8 +631,33 @@ fn cases() -> Vec<Case> {
             F_INST,
             None,
             "fmuType = 42",
-            Expect { want: Want::Null, log: "is not supported" },
+            Expect {
+                want: Want::Null,
+                log: "fmi2Instantiate: argument fmuType = 42 is not an fmi2Type: expected fmi2ModelExchange = 0 or fmi2CoSimulation = 1",
+            },
             Run::Instantiate(|h, _| InstArgs { fmu_type: 42, ..good_args(h, "inst") }),
+        ),
+        c(
+            "inst-type-2",
+            F_INST,
+            None,
+            "fmuType = 2 (one past fmi2CoSimulation)",
+            Expect {
+                want: Want::Null,
+                log: "fmi2Instantiate: argument fmuType = 2 is not an fmi2Type: expected fmi2ModelExchange = 0 or fmi2CoSimulation = 1",
+            },
+            Run::Instantiate(|h, _| InstArgs { fmu_type: 2, ..good_args(h, "inst") }),
+        ),
+        c(
+            "inst-type-minus-1",
+            F_INST,
+            None,
+            "fmuType = -1 (as the C enum travels: 4294967295)",
+            Expect {
+                want: Want::Null,
+                log: "fmi2Instantiate: argument fmuType = 4294967295 (-1 as a signed C int) is not an fmi2Type: expected fmi2ModelExchange = 0 or fmi2CoSimulation = 1",
+            },
+            Run::Instantiate(|h, _| InstArgs { fmu_type: -1i32 as u32, ..good_args(h, "inst") }),
         ),
         c(
             "inst-functions-null",
@@ -1349,6 +1374,174 @@ fn cases() -> Vec<Case> {
                 let mut s: FmuState = std::ptr::null_mut();
                 let st = unsafe { x.api().fmi2DeSerializeFMUstate(x.c(), std::ptr::null(), 0, &mut s) };
                 x.h.drop_state(s);
+                st
+            }),
+        ),
+        // Counts whose arrays could not exist: `n * size_of::<T>() > isize::MAX` with a
+        // valid pointer (an array of one element). `slice::from_raw_parts` would be
+        // undefined behaviour; the FMU refuses before building a slice.
+        c(
+            "count-isize-getreal",
+            F_COUNT,
+            S,
+            "fmi2GetReal(c, vr, SIZE_MAX / 2, v) (vr and v: one element each): v untouched",
+            err(
+                "fmi2GetReal: argument vr has length 9223372036854775807, but 9223372036854775807 elements of fmi2ValueReference (4 bytes each) would span more than isize::MAX = 9223372036854775807 bytes",
+            ),
+            Run::Call(|x| {
+                let vr = [x.output()];
+                let mut v = [f64::from_bits(0x5555_5555_5555_5555)];
+                let st = unsafe { x.api().fmi2GetReal(x.c(), vr.as_ptr(), usize::MAX / 2, v.as_mut_ptr()) };
+                assert_eq!(v[0].to_bits(), 0x5555_5555_5555_5555, "value written");
+                st
+            }),
+        ),
+        c(
+            "count-isize-setreal",
+            F_COUNT,
+            S,
+            "fmi2SetReal(c, vr, SIZE_MAX / 2, v) (one element each): nothing written",
+            err(
+                "fmi2SetReal: argument vr has length 9223372036854775807, but 9223372036854775807 elements of fmi2ValueReference (4 bytes each) would span more than isize::MAX",
+            ),
+            Run::Call(|x| {
+                let before = x.inst.get_real(&[x.input()]).1;
+                let (vr, v) = ([x.input()], [0.5]);
+                let st = unsafe { x.api().fmi2SetReal(x.c(), vr.as_ptr(), usize::MAX / 2, v.as_ptr()) };
+                assert_eq!(before[0].to_bits(), x.inst.get_real(&[x.input()]).1[0].to_bits(), "value written");
+                st
+            }),
+        ),
+        c(
+            "count-isize-others",
+            F_COUNT,
+            S,
+            "fmi2Get/SetInteger, Boolean, String and fmi2SetDebugLogging with n = SIZE_MAX / 2 (one element each)",
+            err("elements of fmi2ValueReference (4 bytes each) would span more than isize::MAX"),
+            Run::Call(|x| unsafe {
+                let api = x.api();
+                let (c, n, vr) = (x.c(), usize::MAX / 2, [x.output()]);
+                let (mut i, mut s, cat) = ([0], [std::ptr::null::<c_char>()], [c"logEvents".as_ptr()]);
+                let st = [
+                    api.fmi2GetInteger(c, vr.as_ptr(), n, i.as_mut_ptr()),
+                    api.fmi2GetBoolean(c, vr.as_ptr(), n, i.as_mut_ptr()),
+                    api.fmi2GetString(c, vr.as_ptr(), n, s.as_mut_ptr()),
+                    api.fmi2SetInteger(c, vr.as_ptr(), n, i.as_ptr()),
+                    api.fmi2SetBoolean(c, vr.as_ptr(), n, i.as_ptr()),
+                    api.fmi2SetString(c, vr.as_ptr(), n, s.as_ptr()),
+                ];
+                assert!(st.iter().all(|&s| s == ERROR), "{st:?}");
+                let sdl = api.fmi2SetDebugLogging(c, 1, n, cat.as_ptr());
+                assert_eq!(sdl, ERROR, "fmi2SetDebugLogging");
+                ERROR
+            }),
+        ),
+        c(
+            "count-isize-sdl",
+            F_COUNT,
+            S,
+            "fmi2SetDebugLogging(c, 1, SIZE_MAX / 16 + 1, {\"logEvents\"}) (the smallest count refused for 8-byte elements)",
+            err(
+                "fmi2SetDebugLogging: argument categories has length 1152921504606846976, but 1152921504606846976 elements of fmi2String (8 bytes each) would span more than isize::MAX = 9223372036854775807 bytes, which no array can (at most 1152921504606846975 elements)",
+            ),
+            Run::Call(|x| {
+                let cat = [c"logEvents".as_ptr()];
+                unsafe { x.api().fmi2SetDebugLogging(x.c(), 1, usize::MAX / 16 + 1, cat.as_ptr()) }
+            }),
+        ),
+        c(
+            "count-isize-deserialize",
+            F_COUNT,
+            S,
+            "fmi2DeSerializeFMUstate(c, bytes, SIZE_MAX / 2, &s) (a real state's bytes; fits isize::MAX, so refused as longer than any state, reading only a state's length)",
+            err(
+                "fmi2DeSerializeFMUstate: argument serializedState (size = 9223372036854775807) refused: too long: 9223372036854775807 bytes",
+            ),
+            Run::Call(|x| {
+                let mut s: FmuState = std::ptr::null_mut();
+                let st = unsafe { x.api().fmi2DeSerializeFMUstate(x.c(), x.h.bytes.as_ptr(), usize::MAX / 2, &mut s) };
+                assert!(s.is_null(), "a state was returned");
+                st
+            }),
+        ),
+        c(
+            "count-isize-deserialize-over",
+            F_COUNT,
+            S,
+            "fmi2DeSerializeFMUstate(c, bytes, SIZE_MAX / 2 + 1, &s)",
+            err(
+                "fmi2DeSerializeFMUstate: argument serializedState has length 9223372036854775808, but 9223372036854775808 elements of fmi2Byte (1 byte each) would span more than isize::MAX",
+            ),
+            Run::Call(|x| {
+                let mut s: FmuState = std::ptr::null_mut();
+                let n = usize::MAX / 2 + 1;
+                let st = unsafe { x.api().fmi2DeSerializeFMUstate(x.c(), x.h.bytes.as_ptr(), n, &mut s) };
+                assert!(s.is_null(), "a state was returned");
+                st
+            }),
+        ),
+        c(
+            "count-isize-serialize",
+            F_COUNT,
+            S,
+            "fmi2SerializeFMUstate(c, s, buf, SIZE_MAX / 2) (buf: exactly the state's size): the state's bytes, nothing beyond",
+            ok(),
+            Run::Call(|x| {
+                let mut b = vec![0 as c_char; x.n_bytes()];
+                let st = unsafe { x.api().fmi2SerializeFMUstate(x.c(), x.h.saved, b.as_mut_ptr(), usize::MAX / 2) };
+                assert!(b == x.h.bytes, "serialization into a buffer declared SIZE_MAX / 2 bytes long");
+                st
+            }),
+        ),
+        c(
+            "count-isize-serialize-over",
+            F_COUNT,
+            S,
+            "fmi2SerializeFMUstate(c, s, buf, SIZE_MAX): buf untouched",
+            err(
+                "fmi2SerializeFMUstate: argument serializedState has length 18446744073709551615, but 18446744073709551615 elements of fmi2Byte (1 byte each) would span more than isize::MAX",
+            ),
+            Run::Call(|x| {
+                let mut b = vec![0x55 as c_char; x.n_bytes()];
+                let st = unsafe { x.api().fmi2SerializeFMUstate(x.c(), x.h.saved, b.as_mut_ptr(), usize::MAX) };
+                assert!(b.iter().all(|&y| y == 0x55), "buffer written");
+                st
+            }),
+        ),
+        c(
+            "count-isize-unsupported",
+            F_COUNT,
+            S,
+            "fmi2GetDirectionalDerivative(c, vr, SIZE_MAX / 2, vr, SIZE_MAX / 2, dv, dz) (one element each; the arrays are never read)",
+            err("fmi2GetDirectionalDerivative: providesDirectionalDerivative is false"),
+            Run::Call(|x| {
+                let (vr, dv, mut dz) = ([x.input()], [1.0], [0.0]);
+                let n = usize::MAX / 2;
+                unsafe {
+                    x.api().fmi2GetDirectionalDerivative(
+                        x.c(),
+                        vr.as_ptr(),
+                        n,
+                        vr.as_ptr(),
+                        n,
+                        dv.as_ptr(),
+                        dz.as_mut_ptr(),
+                    )
+                }
+            }),
+        ),
+        c(
+            "count-misaligned",
+            F_COUNT,
+            S,
+            "fmi2GetReal(c, vr, 1, v) with v one byte past an fmi2Real",
+            err("is not aligned for fmi2Real (alignment 8 bytes): not an array of fmi2Real"),
+            Run::Call(|x| {
+                let vr = [x.output()];
+                let mut v = [0.0f64; 2];
+                let p = v.as_mut_ptr().cast::<u8>().wrapping_add(1).cast::<f64>();
+                let st = unsafe { x.api().fmi2GetReal(x.c(), vr.as_ptr(), 1, p) };
+                assert!(v.iter().all(|y| *y == 0.0), "value written");
                 st
             }),
         ),
