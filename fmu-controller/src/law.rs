@@ -119,10 +119,10 @@ mod math;
 mod tests;
 
 pub use cmg::{
-    DET_AT_ZERO, THETA, cmg_jacobian, cmg_momentum, constraint_error, jacobian_times, null_motion_vector,
+    DET_AT_ZERO, GimbalTrig, THETA, cmg_jacobian, cmg_momentum, constraint_error, jacobian_times, null_motion_vector,
     reduced_jacobian,
 };
-pub use math::{quat_conj, quat_mul, quat_normalize_or, quat_rate, rotation_matrix, sgmf, sgn, sig};
+pub use math::{quat_conj, quat_mul, quat_normalize_or, quat_rate, rotation_matrix, sgmf, sgn, sig, sig_and_double};
 
 use math::{all_finite, arr3, map3, v3};
 
@@ -663,8 +663,10 @@ pub struct Steering {
 /// Desired rate and its analytic derivative: `nu_d = a_r .* sin(w_r t)`,
 /// `nu_d' = a_r .* w_r .* cos(w_r t)`.
 pub fn reference_rate(p: &Params, t: f64) -> ([f64; 3], [f64; 3]) {
-    let nu_d = core::array::from_fn(|i| p.a_r[i] * libm::sin(p.w_r[i] * t));
-    let nu_d_dot = core::array::from_fn(|i| p.a_r[i] * p.w_r[i] * libm::cos(p.w_r[i] * t));
+    // libm::sincos gives the bits of libm::sin and libm::cos with one argument reduction
+    let sc: [(f64, f64); 3] = core::array::from_fn(|i| libm::sincos(p.w_r[i] * t));
+    let nu_d = core::array::from_fn(|i| p.a_r[i] * sc[i].0);
+    let nu_d_dot = core::array::from_fn(|i| p.a_r[i] * p.w_r[i] * sc[i].1);
     (nu_d, nu_d_dot)
 }
 
@@ -694,14 +696,16 @@ pub fn observer_rates(
     g_hat: &[f64; 3],
     drive: &[f64; 3],
 ) -> ([f64; 3], [f64; 3]) {
-    let [a1, a2, b1, b2] = p.observer_exponents();
+    let [a1, _, b1, _] = p.observer_exponents();
     let mut ds = [0.0; 3];
     let mut dg = [0.0; 3];
     for i in 0..3 {
         let e = s[i] - s_hat[i];
         let sg = sgmf(e, p.l1, p.l2);
-        ds[i] = drive[i] + g_hat[i] + p.g1 * (sig(e, a1) + sig(e, b1)) + p.g2 * sg;
-        dg[i] = p.g3 * (sig(e, a2) + sig(e, b2)) + p.g4 * sg;
+        let [sa1, sa2] = sig_and_double(e, a1);
+        let [sb1, sb2] = sig_and_double(e, b1);
+        ds[i] = drive[i] + g_hat[i] + p.g1 * (sa1 + sb1) + p.g2 * sg;
+        dg[i] = p.g3 * (sa2 + sb2) + p.g4 * sg;
     }
     (ds, dg)
 }
@@ -784,7 +788,12 @@ pub fn compensator_step(p: &Params, w: &[f64; 3], dtau: &[f64; 3], s: &[f64; 3],
 /// singularity-robust inverse. `tau` is the torque the cluster must exert on the
 /// vehicle (`tau_sat`): `-J0 C delta_dot_cmd = tau` whenever `singular` is false.
 pub fn steering(p: &Params, delta: &[f64; 4], tau: &[f64; 3]) -> Steering {
-    let c = cmg_jacobian(p.beta, delta);
+    steering_with(p, &GimbalTrig::new(p.beta, delta), delta, tau)
+}
+
+/// [`steering`] with the gimbal angles' trigonometry already computed.
+fn steering_with(p: &Params, trig: &GimbalTrig, delta: &[f64; 4], tau: &[f64; 3]) -> Steering {
+    let c = trig.jacobian();
     let a = reduced_jacobian(&c);
     let det = a.determinant();
     let tv = v3(tau);
@@ -865,21 +874,45 @@ fn tracking_errors(
     (q_e, nu_e, s, kin)
 }
 
-fn evaluate(p: &Params, t: f64, x: &State, m: &Measured) -> Core {
-    let q_d = quat_normalize_or(&[x[0], x[1], x[2], x[3]], [0.0, 0.0, 0.0, 1.0]);
+/// The parts of [`evaluate`] that depend only on the measurement, which is held over a
+/// communication step: computed once per [`advance`] instead of once per RK4 stage (the
+/// same operations in the same order, so the results are bit-identical).
+#[derive(Clone, Copy, Debug)]
+struct Held {
+    /// Measured attitude, normalised.
+    q: [f64; 4],
+    /// `I0` diagonal.
+    i0: Vector3<f64>,
+    /// Measured cluster momentum `H(delta)`.
+    h: Vector3<f64>,
+    /// `(tau2_0 - nu2 x (I0 nu2 + H)) ./ I0`, the measured part of `F`.
+    f_meas: Vector3<f64>,
+}
+
+fn held(p: &Params, m: &Measured, trig: &GimbalTrig) -> Held {
     let q = quat_normalize_or(&m.q, [0.0, 0.0, 0.0, 1.0]);
-    let (nu_d, nu_d_dot) = reference_rate(p, t);
-    let (q_e, nu_e, s, kin) = tracking_errors(p, &q_d, &q, &m.nu2, &nu_d, &nu_d_dot);
+    let i0 = v3(&p.i0());
+    let nu2 = v3(&m.nu2);
+    let h = v3(&trig.momentum(p.j0));
+    let tau2_0 = v3(&nominal_hydro_moment(p, &q, &m.nu1, &m.nu2));
+    let f_meas = (tau2_0 - nu2.cross(&(i0.component_mul(&nu2) + h))).component_div(&i0);
+    Held { q, i0, h, f_meas }
+}
+
+/// Reference `(nu_d, nu_d')` at one time, see [`reference_rate`].
+type Reference = ([f64; 3], [f64; 3]);
+
+fn evaluate(p: &Params, x: &State, m: &Measured, hm: &Held, reference: &Reference) -> Core {
+    let q_d = quat_normalize_or(&[x[0], x[1], x[2], x[3]], [0.0, 0.0, 0.0, 1.0]);
+    let (nu_d, nu_d_dot) = *reference;
+    let (q_e, nu_e, s, kin) = tracking_errors(p, &q_d, &hm.q, &m.nu2, &nu_d, &nu_d_dot);
     let eta_e = q_e[3];
     let xi_e = Vector3::new(q_e[0], q_e[1], q_e[2]);
 
-    let i0 = v3(&p.i0());
-    let nu2 = v3(&m.nu2);
-    let h = v3(&cmg_momentum(p.beta, p.j0, &m.delta));
-    let tau2_0 = v3(&nominal_hydro_moment(p, &q, &m.nu1, &m.nu2));
+    let i0 = hm.i0;
     let k1m = v3(&p.k1_mat);
     let xi_rate = (nu_e * eta_e + xi_e.cross(&nu_e)) * 0.5;
-    let f = (tau2_0 - nu2.cross(&(i0.component_mul(&nu2) + h))).component_div(&i0) + kin + k1m.component_mul(&xi_rate);
+    let f = hm.f_meas + kin + k1m.component_mul(&xi_rate);
 
     let g_hat = Vector3::new(x[IX_GHAT], x[IX_GHAT + 1], x[IX_GHAT + 2]);
     let w = Vector3::new(x[IX_W], x[IX_W + 1], x[IX_W + 2]);
@@ -907,7 +940,7 @@ fn evaluate(p: &Params, t: f64, x: &State, m: &Measured) -> Core {
         tau_delta: arr3(&tau_delta),
         tau_r: arr3(&tau_r),
         sf,
-        h_cmg: arr3(&h),
+        h_cmg: arr3(&hm.h),
         drive: arr3(&drive),
     }
 }
@@ -939,8 +972,9 @@ pub fn initial_state(p: &Params, t0: f64, m: &Measured) -> State {
 /// All outputs at `t` from the states at `t` and the measurement at `t`
 /// (direct feedthrough).
 pub fn outputs(p: &Params, t: f64, x: &State, m: &Measured) -> Outputs {
-    let c = evaluate(p, t, x, m);
-    let st = steering(p, &m.delta, &c.tau_sat);
+    let trig = GimbalTrig::new(p.beta, &m.delta);
+    let c = evaluate(p, x, m, &held(p, m, &trig), &reference_rate(p, t));
+    let st = steering_with(p, &trig, &m.delta, &c.tau_sat);
     let s_hat = block3(x, IX_SHAT);
     Outputs {
         delta_dot_cmd: st.delta_dot_cmd,
@@ -977,7 +1011,13 @@ pub fn outputs(p: &Params, t: f64, x: &State, m: &Measured) -> Outputs {
 /// [`advance`] integrates the first ten components with RK4 and `w` with
 /// [`compensator_step`], not this `w'` directly.
 pub fn derivatives(p: &Params, t: f64, x: &State, m: &Measured) -> State {
-    let c = evaluate(p, t, x, m);
+    derivatives_held(p, x, m, &held(p, m, &GimbalTrig::new(p.beta, &m.delta)), &reference_rate(p, t)).0
+}
+
+/// [`derivatives`] with the measurement-only part and the reference precomputed; also
+/// returns the evaluated law (the first RK4 stage's is the one the compensator step needs).
+fn derivatives_held(p: &Params, x: &State, m: &Measured, hm: &Held, reference: &Reference) -> (State, Core) {
+    let c = evaluate(p, x, m, hm, reference);
     let mut dx = [0.0; NS];
     let qd_raw = [x[0], x[1], x[2], x[3]];
     dx[IX_QD..IX_QD + 4].copy_from_slice(&quat_rate(&qd_raw, &c.nu_d));
@@ -986,7 +1026,7 @@ pub fn derivatives(p: &Params, t: f64, x: &State, m: &Measured) -> State {
     dx[IX_GHAT..IX_GHAT + 3].copy_from_slice(&dg);
     let dw = compensator_rate(p, &block3(x, IX_W), &c.delta_tau, &c.s);
     dx[IX_W..IX_W + 3].copy_from_slice(&dw);
-    dx
+    (dx, c)
 }
 
 /// Number of sub-steps for a communication step `big_h`: `n = round(H/h_int)`
@@ -1009,10 +1049,10 @@ pub fn substep_count(big_h: f64, h_int: f64) -> usize {
     if n < 1.0 { 1 } else { n as usize }
 }
 
-/// One sub-step `[t, t + h]` (measurement held).
-fn substep(p: &Params, t: f64, h: f64, x: &mut State, m: &Measured) {
+/// One sub-step `[t, t + h]` (measurement held). `r0` is the reference at `t` (the
+/// previous sub-step's end); returns the reference at `t + h`.
+fn substep(p: &Params, t: f64, h: f64, x: &mut State, m: &Measured, hm: &Held, r0: &Reference) -> Reference {
     const N: usize = IX_W; // RK4 on q_d, S^, G^
-    let c0 = evaluate(p, t, x, m);
     let w0 = block3(x, IX_W);
     let stage = |base: &State, k: &State, a: f64| -> State {
         let mut y = *base;
@@ -1021,10 +1061,13 @@ fn substep(p: &Params, t: f64, h: f64, x: &mut State, m: &Measured) {
         }
         y
     };
-    let k1 = derivatives(p, t, x, m);
-    let k2 = derivatives(p, t + 0.5 * h, &stage(x, &k1, 0.5 * h), m);
-    let k3 = derivatives(p, t + 0.5 * h, &stage(x, &k2, 0.5 * h), m);
-    let k4 = derivatives(p, t + h, &stage(x, &k3, h), m);
+    // Stages 2 and 3 share the time t + h/2, so the reference is evaluated 3 times, not 4.
+    let r_half = reference_rate(p, t + 0.5 * h);
+    let r1 = reference_rate(p, t + h);
+    let (k1, c0) = derivatives_held(p, x, m, hm, r0);
+    let (k2, _) = derivatives_held(p, &stage(x, &k1, 0.5 * h), m, hm, &r_half);
+    let (k3, _) = derivatives_held(p, &stage(x, &k2, 0.5 * h), m, hm, &r_half);
+    let (k4, _) = derivatives_held(p, &stage(x, &k3, h), m, hm, &r1);
     for i in 0..N {
         x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     }
@@ -1032,6 +1075,7 @@ fn substep(p: &Params, t: f64, h: f64, x: &mut State, m: &Measured) {
     x[IX_W..IX_W + 3].copy_from_slice(&w1);
     let qd = quat_normalize_or(&[x[0], x[1], x[2], x[3]], [0.0, 0.0, 0.0, 1.0]);
     x[IX_QD..IX_QD + 4].copy_from_slice(&qd);
+    r1
 }
 
 /// Integrate the controller state over the communication step `[t, t + big_h]`
@@ -1041,11 +1085,21 @@ fn substep(p: &Params, t: f64, h: f64, x: &mut State, m: &Measured) {
 /// every sub-step. Returns `n` (0, state untouched, for `big_h <= 0` or NaN).
 pub fn advance(p: &Params, t: f64, x: &mut State, m: &Measured, big_h: f64) -> usize {
     let n = substep_count(big_h, p.h_int);
+    if n == 0 {
+        return 0;
+    }
     let nf = n as f64;
+    let hm = held(p, m, &GimbalTrig::new(p.beta, &m.delta));
     let mut t_k = t;
+    let mut r_k = reference_rate(p, t);
     for k in 0..n {
         let t_next = if k + 1 == n { t + big_h } else { t + ((k + 1) as f64) * big_h / nf };
-        substep(p, t_k, t_next - t_k, x, m);
+        let h_k = t_next - t_k;
+        let r_end = substep(p, t_k, h_k, x, m, &hm, &r_k);
+        if k + 1 < n {
+            // the last stage ran at t_k + h_k, which can differ from t_next by rounding
+            r_k = if (t_k + h_k).to_bits() == t_next.to_bits() { r_end } else { reference_rate(p, t_next) };
+        }
         t_k = t_next;
     }
     n

@@ -11,30 +11,55 @@ pub const THETA: [[f64; 3]; 4] = [[1.0, 1.0, 0.0], [1.0, 0.0, 1.0], [1.0, -1.0, 
 /// for the standard skew angle.
 pub const DET_AT_ZERO: f64 = 4.354_648_431_614_54;
 
+/// `cos(beta)`, `sin(beta)` and the sines and cosines of the four gimbal angles: what
+/// [`cmg_momentum`] and [`cmg_jacobian`] both need, computed once (`libm::sincos` gives the
+/// same bits as `libm::sin` and `libm::cos`).
+#[derive(Clone, Copy, Debug)]
+pub struct GimbalTrig {
+    cb: f64,
+    sb: f64,
+    s: [f64; 4],
+    c: [f64; 4],
+}
+
+impl GimbalTrig {
+    pub fn new(beta: f64, delta: &[f64; 4]) -> Self {
+        let (sb, cb) = libm::sincos(beta);
+        let sc: [(f64, f64); 4] = core::array::from_fn(|i| libm::sincos(delta[i]));
+        GimbalTrig { cb, sb, s: sc.map(|v| v.0), c: sc.map(|v| v.1) }
+    }
+
+    /// H(delta) of (12), N m s.
+    pub fn momentum(&self, j0: f64) -> [f64; 3] {
+        let GimbalTrig { cb, sb, s, c } = *self;
+        [
+            j0 * (-cb * s[0] - c[1] + cb * s[2] + c[3]),
+            j0 * (c[0] - cb * s[1] - c[2] + cb * s[3]),
+            j0 * (sb * (s[0] + s[1] + s[2] + s[3])),
+        ]
+    }
+
+    /// C(delta) of (14).
+    pub fn jacobian(&self) -> [[f64; 4]; 3] {
+        let GimbalTrig { cb, sb, s, c } = *self;
+        [
+            [-cb * c[0], s[1], cb * c[2], -s[3]],
+            [-s[0], -cb * c[1], s[2], cb * c[3]],
+            [sb * c[0], sb * c[1], sb * c[2], sb * c[3]],
+        ]
+    }
+}
+
 /// Total angular momentum H(delta) of (12), N m s.
 pub fn cmg_momentum(beta: f64, j0: f64, delta: &[f64; 4]) -> [f64; 3] {
-    let (cb, sb) = (libm::cos(beta), libm::sin(beta));
-    let s: [f64; 4] = core::array::from_fn(|i| libm::sin(delta[i]));
-    let c: [f64; 4] = core::array::from_fn(|i| libm::cos(delta[i]));
-    [
-        j0 * (-cb * s[0] - c[1] + cb * s[2] + c[3]),
-        j0 * (c[0] - cb * s[1] - c[2] + cb * s[3]),
-        j0 * (sb * (s[0] + s[1] + s[2] + s[3])),
-    ]
+    GimbalTrig::new(beta, delta).momentum(j0)
 }
 
 /// Jacobian C(delta) of (14), `C = dH/ddelta / J0` (3 x 4, row-major:
 /// `c[row][gimbal]`). Every column is a unit vector (the torque direction of
 /// one gyro).
 pub fn cmg_jacobian(beta: f64, delta: &[f64; 4]) -> [[f64; 4]; 3] {
-    let (cb, sb) = (libm::cos(beta), libm::sin(beta));
-    let s: [f64; 4] = core::array::from_fn(|i| libm::sin(delta[i]));
-    let c: [f64; 4] = core::array::from_fn(|i| libm::cos(delta[i]));
-    [
-        [-cb * c[0], s[1], cb * c[2], -s[3]],
-        [-s[0], -cb * c[1], s[2], cb * c[3]],
-        [sb * c[0], sb * c[1], sb * c[2], sb * c[3]],
-    ]
+    GimbalTrig::new(beta, delta).jacobian()
 }
 
 /// Column `i` of C as a vector.

@@ -26,6 +26,34 @@ pub fn sig(x: f64, a: f64) -> f64 {
     if x == 0.0 { 0.0 } else { sgn(x) * libm::pow(x.abs(), a) }
 }
 
+/// `[sig^a(x), sig^(2a-1)(x)]` with one `pow` instead of two, the pairs of exponents the
+/// observer (22) uses (`alpha_2 = 2 alpha_1 - 1`, `beta_2 = 2 beta_1 - 1`):
+/// `|x|^(2a-1) = |x|^a (|x|^a / |x|)`. Two more roundings than `pow` (a division and a
+/// product, so within about 3 ulp of the correctly rounded value instead of 1).
+/// For `a` in (0.5, 2) (the observer's `alpha_1` in (0.5, 1) and `beta_1 = 1/alpha_1`) no
+/// intermediate overflows or underflows where the result does not: `|x|^a / |x| =
+/// |x|^(a-1)` with `|a - 1| < 1` stays within the range of `x` and `1`, and `|x|^a` only
+/// overflows (underflows) where `|x|^(2a-1)` does too for `a > 1` (for `a < 1` it lies
+/// between `|x|` and `1`). `x = 0` gives `[0, 0]` like [`sig`]; non-finite or subnormal `x`,
+/// a subnormal `|x|^a` and other exponents fall back to two `pow` calls.
+#[inline]
+pub fn sig_and_double(x: f64, a: f64) -> [f64; 2] {
+    if x == 0.0 {
+        return [0.0, 0.0];
+    }
+    let ax = x.abs();
+    if !(ax.is_finite() && a > 0.5 && a < 2.0) {
+        return [sig(x, a), sig(x, 2.0 * a - 1.0)];
+    }
+    let pa = libm::pow(ax, a);
+    let s = sgn(x);
+    if ax < f64::MIN_POSITIVE || pa < f64::MIN_POSITIVE {
+        // subnormal x or x^a: too few bits for the identity
+        return [s * pa, sig(x, 2.0 * a - 1.0)];
+    }
+    [s * pa, s * (pa * (pa / ax))]
+}
+
 /// The observer's bounded switching function (23) with the signs MODEL.md fixes
 /// (`l1, l2 > 0`):
 /// `sgmf(x) = 2 (1/(1 + exp(-l1 x)) - 1/2)` for `|x| <= l2`, `sign(x)` otherwise.

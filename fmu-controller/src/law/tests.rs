@@ -889,3 +889,73 @@ fn closed_loop_case2_smoke() {
     assert!(xi0 > 0.8);
     assert!(worst_late < 0.2, "{worst_late}");
 }
+
+/// `sig_and_double(x, a)` against two independent `pow` calls, over 600 orders of magnitude
+/// of `|x|` (including subnormals and values near overflow) and the exponents the observer
+/// can be given (`alpha_1` in (0.5, 1), `beta_1 = 1/alpha_1`).
+#[test]
+fn sig_and_double_matches_pow() {
+    // pow is within 1 ulp of the true value; the identity adds a division and a product
+    // (1/2 ulp each) to one pow's error, so 4 ulp between the two bounds both. Results that
+    // are subnormal carry fewer bits: compared absolutely at the smallest normal's scale.
+    let ulps = |got: f64, want: f64| -> f64 {
+        if got == want {
+            return 0.0;
+        }
+        let scale = want.abs().max(f64::MIN_POSITIVE);
+        (got - want).abs() / (scale * f64::EPSILON)
+    };
+    let mut rng = Rng(0x005E_ED0F_5165);
+    let mut worst = 0.0f64;
+    for _ in 0..20_000 {
+        let a1 = rng.range(0.5 + 1e-9, 1.0 - 1e-9);
+        let a = if rng.unit() < 0.5 { a1 } else { 1.0 / a1 };
+        let mag = libm::exp10(rng.range(-320.0, 300.0));
+        let x = if rng.unit() < 0.5 { mag } else { -mag };
+        let [s1, s2] = sig_and_double(x, a);
+        let w1 = sgn(x) * libm::pow(x.abs(), a);
+        let w2 = sgn(x) * libm::pow(x.abs(), 2.0 * a - 1.0);
+        assert_eq!(s1.to_bits(), w1.to_bits(), "x = {x:e}, a = {a}");
+        assert_eq!(s2.is_finite(), w2.is_finite(), "x = {x:e}, a = {a}: {s2:e} vs {w2:e}");
+        if w2.is_finite() {
+            let u = ulps(s2, w2);
+            worst = worst.max(u);
+            assert!(u <= 4.0, "x = {x:e}, a = {a}: {s2:e} vs pow {w2:e} ({u} ulp)");
+        }
+    }
+    assert!(worst > 0.0, "the identity is never exact everywhere: the comparison did not run");
+    // the exact cases and the fallbacks
+    assert_eq!(sig_and_double(0.0, 0.7), [0.0, 0.0]);
+    assert_eq!(sig_and_double(-0.0, 0.7), [0.0, 0.0]);
+    assert_eq!(sig_and_double(f64::INFINITY, 0.7), [f64::INFINITY, f64::INFINITY]);
+    assert_eq!(sig_and_double(f64::NEG_INFINITY, 1.5), [f64::NEG_INFINITY, f64::NEG_INFINITY]);
+    assert!(sig_and_double(f64::NAN, 0.7).iter().all(|v| v.is_nan()));
+    // an exponent outside (0.5, 2): two pow calls, exact here
+    assert_eq!(sig_and_double(-2.0, 3.0), [-8.0, -32.0]);
+}
+
+/// The sub-step reuses the reference at the shared stage time t + h/2 and the law evaluated
+/// at the first stage for the compensator; with several sub-steps per call it must equal the
+/// same number of single sub-step calls at the same times (the pre-computation of the
+/// measurement-only terms changes nothing either).
+#[test]
+fn advance_with_substeps_equals_single_substep_calls() {
+    let p = Params { h_int: 0.25e-3, ..Params::case1() };
+    let m = Measured {
+        q: [0.1, -0.2, 0.3, 0.9],
+        nu1: [1.5, 0.05, -0.02],
+        nu2: [0.02, -0.03, 0.01],
+        delta: [0.1, -0.2, 0.3, 0.0],
+    };
+    let mut a = initial_state(&p, 0.0, &m);
+    let mut b = a;
+    assert_eq!(advance(&p, 0.0, &mut a, &m, 1e-3), 4);
+    let q = Params { h_int: 1.0, ..p };
+    let mut t = 0.0;
+    for k in 0..4 {
+        let t_next = if k == 3 { 1e-3 } else { (k + 1) as f64 * 1e-3 / 4.0 };
+        assert_eq!(advance(&q, t, &mut b, &m, t_next - t), 1);
+        t = t_next;
+    }
+    assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
+}
