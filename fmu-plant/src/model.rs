@@ -126,6 +126,14 @@ impl Model for Plant {
         can_serialize_fmu_state: true,
     };
 
+    const STATE_OUTPUTS: &'static [(usize, usize, usize)] = &[
+        (v::ETA1, physics::I_POS, 3),
+        (v::Q, physics::I_QUAT, 4),
+        (v::NU1, physics::I_NU1, 3),
+        (v::NU2, physics::I_NU2, 3),
+        (v::DELTA, physics::I_DELTA, 4),
+    ];
+
     fn variables() -> &'static [Variable] {
         &VARIABLES
     }
@@ -183,7 +191,30 @@ impl Model for Plant {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmu_runtime::vars::check_table;
+    use fmu_runtime::vars::{ParameterSet, check_table};
+
+    /// The runtime copies `STATE_OUTPUTS` from the states for reads of those outputs only;
+    /// `outputs` must write the same numbers, and the blocks must name output variables.
+    #[test]
+    fn state_outputs_are_what_outputs_writes() {
+        let cmd: ParameterSet = &[("delta_dot_cmd[1]", 0.3), ("delta_dot_cmd[3]", -0.2)];
+        let values = v::with_set(fmu_runtime::start_values::<Plant>(), cmd);
+        let mut plant = Plant::new(&values, 0.0).unwrap();
+        for k in 0..5 {
+            plant.do_step(&values, k as f64 * 0.01, 0.01).unwrap();
+        }
+        let mut full = values.clone();
+        plant.outputs(&mut full, 0.05);
+        let mut covered = 0;
+        for &(v0, i0, n) in Plant::STATE_OUTPUTS {
+            for k in 0..n {
+                assert_eq!(full[v0 + k].to_bits(), plant.states()[i0 + k].to_bits(), "{}", VARIABLES[v0 + k].name);
+                assert_eq!(VARIABLES[v0 + k].causality, fmu_runtime::vars::Causality::Output);
+                covered += 1;
+            }
+        }
+        assert_eq!(covered, physics::NX, "every state is an output");
+    }
 
     #[test]
     fn table_is_sound() {

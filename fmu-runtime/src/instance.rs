@@ -232,12 +232,20 @@ pub struct Instance<M: Model> {
     /// Every variable's value, indexed by value reference.
     values: Vec<f64>,
     /// Where outputs are computed before they are accepted (same length as `values`), so
-    /// that non-finite outputs never overwrite the last good ones; allocated once.
+    /// that non-finite outputs never overwrite the last good ones; allocated once. Every
+    /// writer of inputs and parameters writes both buffers, so they differ only in outputs
+    /// and locals, which `Model::outputs` overwrites: no copy before each computation.
     scratch: Vec<f64>,
     /// The model; `None` until first needed in Initialization Mode.
     model: Option<M>,
     /// Outputs in `values` are out of date (an input or parameter changed).
     outputs_stale: bool,
+    /// The outputs of `M::STATE_OUTPUTS` are out of date (the states changed). Inputs and
+    /// parameters do not change them outside Initialization Mode.
+    state_outputs_stale: bool,
+    /// `M::check_values` accepted the values and no parameter changed since: fmi2DoStep
+    /// skips the check (inputs, which change every step, are not parameters).
+    params_checked: bool,
     start_time: f64,
     stop_time: Option<f64>,
     time: f64,
@@ -272,6 +280,8 @@ impl<M: Model> Instance<M> {
             scratch: crate::start_values::<M>(),
             model: None,
             outputs_stale: true,
+            state_outputs_stale: true,
+            params_checked: false,
             start_time: 0.0,
             stop_time: None,
             time: 0.0,
@@ -436,6 +446,7 @@ impl<M: Model> Instance<M> {
         self.time = start_time;
         self.last_successful_time = start_time;
         self.outputs_stale = true;
+        self.state_outputs_stale = true;
         if self.logs_calls() {
             self.log(
                 Status::Ok,
@@ -454,6 +465,7 @@ impl<M: Model> Instance<M> {
         }
         self.mode = Mode::InitializationMode;
         self.outputs_stale = true;
+        self.state_outputs_stale = true;
         self.log(Status::Ok, Category::Events, "fmi2EnterInitializationMode: entered Initialization Mode");
         Status::Ok
     }
@@ -507,8 +519,11 @@ impl<M: Model> Instance<M> {
             return s;
         }
         self.values = crate::start_values::<M>();
+        self.scratch.copy_from_slice(&self.values);
         self.model = None;
         self.outputs_stale = true;
+        self.state_outputs_stale = true;
+        self.params_checked = false;
         self.start_time = 0.0;
         self.stop_time = None;
         self.time = 0.0;
@@ -535,8 +550,26 @@ impl<M: Model> Instance<M> {
         if self.model.is_some() {
             self.accept_outputs(f, self.time)?;
             self.outputs_stale = false;
+            self.state_outputs_stale = false;
         }
         Ok(())
+    }
+
+    /// Whether every value reference of a read is one of the model's state outputs.
+    fn only_state_outputs(vrs: &[u32]) -> bool {
+        !M::STATE_OUTPUTS.is_empty()
+            && vrs.iter().all(|&vr| M::STATE_OUTPUTS.iter().any(|&(v0, _, n)| (v0..v0 + n).contains(&(vr as usize))))
+    }
+
+    /// Copies the states into the state outputs (finite: `do_step` refuses non-finite states).
+    fn refresh_state_outputs(&mut self) {
+        if let Some(model) = &self.model {
+            let x = model.states();
+            for &(v0, i0, n) in M::STATE_OUTPUTS {
+                self.values[v0..v0 + n].copy_from_slice(&x[i0..i0 + n]);
+            }
+            self.state_outputs_stale = false;
+        }
     }
 
     /// Computes the outputs at `t` from the current model into the scratch buffer and, if
@@ -544,8 +577,14 @@ impl<M: Model> Instance<M> {
     /// values keep their last good outputs and the call is refused.
     fn accept_outputs(&mut self, f: Func, t: f64) -> Result<(), Status> {
         let Some(model) = &self.model else { return Ok(()) };
-        self.scratch.copy_from_slice(&self.values);
         model.outputs(&mut self.scratch, t);
+        // Inputs and parameters are finite (set_values refuses anything else), so when every
+        // value is finite, so are the outputs: one pass over the values instead of over the
+        // variable table.
+        if self.scratch.iter().fold(true, |ok, x| ok & x.is_finite()) {
+            std::mem::swap(&mut self.values, &mut self.scratch);
+            return Ok(());
+        }
         let bad = M::variables().iter().find(|v| {
             matches!(v.causality, Causality::Output | Causality::Local) && !self.scratch[v.vr as usize].is_finite()
         });
@@ -568,11 +607,17 @@ impl<M: Model> Instance<M> {
                 return self.fail(f, &format!("vr[{i}] = {vr}: {msg}"));
             }
         }
-        // In the Error state the values are returned as they are, for diagnosis only.
-        if self.mode != Mode::Error
-            && let Err(s) = self.refresh_outputs(f)
-        {
-            return s;
+        // In the Error state the values are returned as they are, for diagnosis only. A read
+        // of state outputs only (outside Initialization Mode, where parameters still move the
+        // initial states) copies the states and leaves the other outputs stale.
+        if self.mode != Mode::Error && self.outputs_stale {
+            if self.mode != Mode::InitializationMode && Self::only_state_outputs(vrs) {
+                if self.state_outputs_stale {
+                    self.refresh_state_outputs();
+                }
+            } else if let Err(s) = self.refresh_outputs(f) {
+                return s;
+            }
         }
         for (i, &vr) in vrs.iter().enumerate() {
             put(i, self.values[vr as usize]);
@@ -679,7 +724,11 @@ impl<M: Model> Instance<M> {
             let new = get(i);
             if slot.to_bits() != new.to_bits() {
                 *slot = new;
+                self.scratch[vr as usize] = new;
                 changed = true;
+                if M::variables()[vr as usize].causality != Causality::Input {
+                    self.params_checked = false;
+                }
             }
         }
         if changed {
@@ -724,8 +773,10 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2DoStep`. Accepts any `h > 0` (sub-stepping is the model's job), checks the
     /// communication point against the FMU's time with a relative tolerance, tolerates a
-    /// slight overshoot of the stop time, rolls back and refuses a step whose states or
-    /// outputs are not finite. Afterwards the outputs describe `t + h`.
+    /// slight overshoot of the stop time, rolls back and refuses a step whose states are not
+    /// finite. The outputs at `t + h` are computed lazily, at the first read after the step
+    /// (with the inputs set by then); a read that would return a non-finite output is
+    /// refused and the values keep their last good outputs.
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         const F: Func = Func::DoStep;
         if let Err(s) = self.guard(F) {
@@ -752,8 +803,11 @@ impl<M: Model> Instance<M> {
                 &format!("currentCommunicationPoint + communicationStepSize = {} exceeds stopTime = {stop}", t + h),
             );
         }
-        if let Err(msg) = M::check_values(&self.values) {
-            return self.fail(F, &format!("{msg} (t = {t})"));
+        if !self.params_checked {
+            if let Err(msg) = M::check_values(&self.values) {
+                return self.fail(F, &format!("{msg} (t = {t})"));
+            }
+            self.params_checked = true;
         }
         let Some(model) = self.model.as_mut() else {
             return self.fail(F, "internal: no model in StepComplete");
@@ -781,16 +835,12 @@ impl<M: Model> Instance<M> {
                 );
             }
         }
-        // Outputs at t + h are checked before anything is committed: a refused step keeps
-        // the model, the time and the outputs of t.
-        if let Err(s) = self.accept_outputs(F, t + h) {
-            if let Some(model) = self.model.as_mut() {
-                *model = backup;
-            }
-            return s;
-        }
+        // The outputs at t + h are computed when they are first read: a master sets new
+        // inputs between the step and the read (direct feedthrough), so outputs computed
+        // here from the old inputs would be thrown away. A non-finite output fails that read.
         self.time = t + h;
-        self.outputs_stale = false;
+        self.outputs_stale = true;
+        self.state_outputs_stale = true;
         self.last_successful_time = self.time;
         Status::Ok
     }
@@ -889,8 +939,11 @@ impl<M: Model> Instance<M> {
         self.time = s.time;
         self.last_successful_time = s.last_successful_time;
         self.values.clone_from(&s.values);
+        self.scratch.clone_from(&s.values);
         self.model.clone_from(&s.model);
         self.outputs_stale = s.outputs_stale;
+        self.state_outputs_stale = true;
+        self.params_checked = false;
         if s.mode == Mode::Error {
             self.log(
                 Status::Warning,

@@ -37,6 +37,7 @@ impl Model for Toy {
         can_get_and_set_fmu_state: true,
         can_serialize_fmu_state: true,
     };
+    const STATE_OUTPUTS: &'static [(usize, usize, usize)] = &[(X as usize, 0, 1)];
     fn variables() -> &'static [Variable] {
         &VARS
     }
@@ -373,13 +374,82 @@ fn non_finite_outputs_never_replace_the_last_good_ones() {
     assert_eq!(i.get_real(&[Y], &mut y), Status::Ok);
     let (mut i, log2) = in_mode(Mode::StepComplete);
     assert_eq!(i.set_real(&[K, U], &[0.0, f64::MAX]), Status::Ok);
-    // The step keeps x = 2 + MAX/2 finite, but y = x + u overflows: refused, nothing
-    // committed (time, state and outputs of t = 0).
-    assert_eq!(i.do_step(0.0, 0.5), Status::Error);
+    // The step keeps x = 2 + MAX/2 finite, so it is accepted; the outputs are computed at the
+    // first read, where y = x + u overflows: that read is refused and the values keep the
+    // outputs of t = 0.
+    assert_eq!(i.do_step(0.0, 0.5), Status::Ok);
+    assert_eq!(i.time(), 0.5);
+    assert_eq!(i.values()[Y as usize], 2.0, "outputs are not computed by the step");
+    assert_eq!(i.get_real(&[Y], &mut y), Status::Error);
     assert!(last_error(&log2).contains("output y = inf is not finite at t = 0.5"), "{}", last_error(&log2));
-    assert_eq!(i.time(), 0.0);
-    assert_eq!(i.values()[X as usize], 2.0);
     assert_eq!(i.values()[Y as usize], 2.0, "the outputs of t = 0 are kept");
-    assert_eq!(i.get_real_status(StatusKind::LastSuccessfulTime), Ok(0.0));
+    assert_eq!(i.mode(), Mode::Error);
     drop(log);
+}
+
+/// A read of state outputs only copies the states: after a step and a new input, `x` is
+/// read without computing `y` (which stays as it was until it is read), and the values are
+/// the ones a full computation gives.
+#[test]
+fn reads_of_state_outputs_only_copy_the_states() {
+    let (mut i, _log) = in_mode(Mode::StepComplete);
+    let mut v = [0.0];
+    assert_eq!(i.get_real(&[Y], &mut v), Status::Ok);
+    let y0 = v[0];
+    assert_eq!(i.do_step(0.0, 0.5), Status::Ok);
+    assert_eq!(i.set_real(&[U], &[3.0]), Status::Ok);
+    assert_eq!(i.get_real(&[X], &mut v), Status::Ok);
+    let x = 2.0 * libm::exp(-0.5);
+    assert_eq!(v[0], x);
+    assert_eq!(i.values()[Y as usize], y0, "y is not computed by a read of x");
+    assert_eq!(i.get_real(&[Y, X], &mut [0.0; 2][..]), Status::Ok);
+    assert_eq!(i.values()[Y as usize], x + 3.0);
+    // the same after a restored state, and in Initialization Mode (where x0 moves x) the
+    // full computation runs
+    let (mut j, _log) = in_mode(Mode::InitializationMode);
+    assert_eq!(j.set_real(&[X0], &[5.0]), Status::Ok);
+    assert_eq!(j.get_real(&[X], &mut v), Status::Ok);
+    assert_eq!(v[0], 5.0);
+}
+
+/// Regression: with `STATE_OUTPUTS`, a read of the states must not hide a non-finite
+/// output from the next read of it.
+#[test]
+fn a_state_read_does_not_mark_the_other_outputs_fresh() {
+    let (mut i, log) = in_mode(Mode::StepComplete);
+    assert_eq!(i.set_real(&[K, U], &[0.0, f64::MAX]), Status::Ok);
+    assert_eq!(i.do_step(0.0, 0.5), Status::Ok);
+    let mut v = [0.0];
+    assert_eq!(i.get_real(&[X], &mut v), Status::Ok, "x = 2 + MAX/2 is finite");
+    assert_eq!(i.get_real(&[Y], &mut v), Status::Error);
+    assert!(last_error(&log).contains("output y = inf is not finite at t = 0.5"), "{}", last_error(&log));
+}
+
+/// The scratch buffer is not copied before each output computation: every writer of inputs
+/// and parameters must keep it equal to the values outside outputs and locals.
+#[test]
+fn scratch_matches_values_outside_outputs() {
+    let same = |i: &Instance<Toy>| {
+        VARS.iter()
+            .filter(|v| !matches!(v.causality, Causality::Output | Causality::Local))
+            .all(|v| i.scratch[v.vr as usize].to_bits() == i.values[v.vr as usize].to_bits())
+    };
+    let (mut i, _log) = in_mode(Mode::StepComplete);
+    assert!(same(&i));
+    let saved = i.get_fmu_state().unwrap();
+    let mut y = [0.0];
+    for k in 0..4 {
+        assert_eq!(i.set_real(&[U, K], &[k as f64, 0.5 + k as f64]), Status::Ok);
+        assert!(same(&i));
+        assert_eq!(i.get_real(&[Y], &mut y), Status::Ok);
+        assert_eq!(y[0], i.values()[X as usize] + k as f64, "y = x + u with the u just set");
+        assert_eq!(i.do_step(k as f64 * 0.1, 0.1), Status::Ok);
+        assert!(same(&i));
+    }
+    assert_eq!(i.set_fmu_state(&saved), Status::Ok);
+    assert!(same(&i));
+    assert_eq!(i.get_real(&[Y], &mut y), Status::Ok);
+    assert_eq!(y[0], 2.0, "the restored u = 0 is used, not the last one set");
+    assert_eq!(i.reset(), Status::Ok);
+    assert!(same(&i));
 }

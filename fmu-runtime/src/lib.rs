@@ -58,6 +58,12 @@ pub trait Model: Sized + Send + Clone + 'static {
     fn states(&self) -> &[f64];
     /// Replaces the states (same length as [`Model::states`]).
     fn set_states(&mut self, states: &[f64]);
+    /// Outputs that are plain copies of states, as blocks `(first value reference, first
+    /// state index, length)`: `values[vr + k] = states()[i + k]`. A read that asks only for
+    /// these (a closed loop reading the plant's states) copies them instead of computing
+    /// every output. The model's `outputs` must write the same numbers (tested per model).
+    /// Default: none.
+    const STATE_OUTPUTS: &'static [(usize, usize, usize)] = &[];
     /// Checks the values of parameters before the model is built or stepped, beyond the
     /// per-variable min/max the runtime checks itself. Default: no further check.
     fn check_values(_values: &[f64]) -> Result<(), String> {
