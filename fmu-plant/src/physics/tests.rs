@@ -883,3 +883,352 @@ fn half_effectiveness_halves_the_gimbal_angle_exactly() {
     assert_eq!(xd[I_DELTA], xf[I_DELTA]);
     assert_eq!(xd[I_DELTA + 2..I_DELTA + 4], xf[I_DELTA + 2..I_DELTA + 4]);
 }
+
+// ---------------------------------------------------------------------------------------
+// 10. The shared evaluation and the block solve against the straightforward ones, bitwise
+// ---------------------------------------------------------------------------------------
+
+/// Bits of the values with every NaN mapped to one pattern: Rust leaves the sign and payload
+/// of a NaN result unspecified (LLVM may commute the operands of `+` and `*`), so of a NaN
+/// only its NaN-ness is compared. Everything else, signed zeros included, must match.
+fn canon(a: &[f64]) -> Vec<u64> {
+    a.iter().map(|v| if v.is_nan() { f64::NAN.to_bits() } else { v.to_bits() }).collect()
+}
+
+/// `libm::sincos(x)` is `(libm::sin(x), libm::cos(x))` bit for bit: the physics relies on it
+/// to share the argument reduction. Checked at the special values, on both sides of every
+/// branch threshold of the two implementations (|x| ~ 2^-27 sqrt 2, 2^-26, pi/4, 3 pi/4,
+/// 2^20 pi/2 where the medium-size reduction ends, the Inf/NaN exponent) and at 10^5 random
+/// arguments of every magnitude.
+#[test]
+fn sincos_is_sin_and_cos_bitwise() {
+    let mut rng = Rng(0x51c0);
+    let mut xs = vec![0.0, 5e-324, f64::MIN_POSITIVE, 1e-300, 1.0, core::f64::consts::PI, 1e22, f64::MAX];
+    xs.extend([f64::INFINITY, f64::NAN]);
+    for high in [0x3e46_a09e_u64, 0x3e50_0000, 0x3fe9_21fb, 0x4002_d97c, 0x4009_21fb, 0x4139_21fb, 0x7fef_ffff] {
+        for h in [high - 1, high, high + 1] {
+            for low in [0, 1, 0x5444_2d18, 0xffff_ffff] {
+                xs.push(f64::from_bits((h << 32) | low));
+            }
+            for _ in 0..20 {
+                xs.push(f64::from_bits((h << 32) | (rng.uniform(0.0, 4_294_967_295.0) as u64)));
+            }
+        }
+    }
+    for _ in 0..100_000 {
+        xs.push(libm::pow(10.0, rng.uniform(-320.0, 308.0)));
+        xs.push(rng.uniform(-10.0, 10.0));
+    }
+    for x in xs.iter().flat_map(|&x| [x, -x]) {
+        let (s, c) = libm::sincos(x);
+        assert_eq!(canon(&[s, c]), canon(&[libm::sin(x), libm::cos(x)]), "x = {x:e} ({:#x})", x.to_bits());
+    }
+}
+
+/// The dense solve of the mass matrix: nalgebra's LU with partial pivoting, as `solve6`.
+fn dense_solve(m: &MassEntries, f: &[f64; 6]) -> [f64; 6] {
+    solve6(m.matrix(), Vector6::from_column_slice(f))
+}
+
+/// `max_i |(M a - f)_i| / (||M||_inf ||a||_inf + ||f||_inf)`, in units of eps.
+fn residual_ulps(m: &MassEntries, a: &[f64; 6], f: &[f64; 6]) -> f64 {
+    let mm = m.matrix();
+    let (mut r, mut m_norm) = (0.0_f64, 0.0_f64);
+    for i in 0..6 {
+        let row: f64 = (0..6).map(|j| mm[(i, j)] * a[j]).sum();
+        r = r.max((row - f[i]).abs());
+        m_norm = m_norm.max((0..6).map(|j| mm[(i, j)].abs()).sum());
+    }
+    let inf = |v: &[f64; 6]| v.iter().fold(0.0_f64, |s, x| s.max(x.abs()));
+    r / (m_norm * inf(a) + inf(f)) / f64::EPSILON
+}
+
+/// The block solve (`MassLu`) against nalgebra's dense LU of the same 6 x 6 matrix.
+///
+/// Tolerance: none. The block solve performs the dense LU's operations on the non-zeros in
+/// the same order and falls back to the dense LU wherever a skipped operation on a
+/// structural zero could matter (see `MassLu`), so the two must agree bit for bit (NaN only
+/// up to its unspecified sign and payload); a forward-error tolerance of a few ulp times the
+/// condition number would be the bound for a reordered solve, and is not needed here.
+///
+/// Checked: (1) the mass matrices of the presets (A, B, Case 2's inertia law over 60 s,
+/// vacuum), where the block path must be taken (no fallback); (2) 20 000 random
+/// well-conditioned matrices with couplings up to 1.5 times the diagonal, so that both
+/// blocks pivot either way (each combination is counted), plus exact ties `|m51| = |m11|`
+/// (nalgebra keeps the first row); (3) singular, subnormal, huge, infinite and NaN entries
+/// and right-hand sides with (signed) zeros, infinities and NaN, where the fallback decides.
+///
+/// Independently of nalgebra, the residual of the block path is checked against the
+/// backward error of LU with partial pivoting: for a 2 x 2 block the computed solution
+/// solves `(M + dM) a = f` with `|dM| <= gamma_6 |L||U|` (Higham, Thm 9.4, gamma_6 ~ 6 eps),
+/// and partial pivoting gives `|| |L||U| ||_inf <= 3 ||M||_inf`; evaluating the residual in
+/// floating point adds `gamma_2 (|M||a| + |f|)`. So `||M a - f|| <= 20 eps (||M|| ||a|| +
+/// ||f||)`; the bound checked is 32 eps. Measured max: 0.65 eps.
+#[test]
+fn block_solve_is_the_dense_lu_bitwise() {
+    let mut rng = Rng(0xb10c);
+    let mut worst_res = 0.0_f64;
+    // (1) The presets along 60 s: the block path, bitwise.
+    let presets = [
+        Params::preset_a(),
+        Params::preset_b(),
+        Params::preset_a().case2(),
+        Params::preset_b().case2(),
+        Params::preset_a().case2().without_environment(),
+    ];
+    for p in presets {
+        for k in 0..600 {
+            let t = k as f64 * 0.1;
+            let m = MassEntries::new(&p, &inertia(&p, t));
+            assert_eq!(m.matrix(), mass_matrix(&p, t));
+            let lu = MassLu::new(m);
+            assert!(lu.fast && !lu.swap_vr && !lu.swap_wq, "preset mass matrix at t = {t}: {lu:?}");
+            let f: [f64; 6] = core::array::from_fn(|_| rng.uniform(-100.0, 100.0));
+            let a = lu.solve_blocks(&f).expect("the block path");
+            assert_eq!(canon(&a), canon(&dense_solve(&m, &f)), "preset, t = {t}, f = {f:?}");
+            worst_res = worst_res.max(residual_ulps(&m, &a, &f));
+        }
+    }
+    // (2) Random well-conditioned matrices, both pivot choices in both blocks.
+    let mut swaps = [[0usize; 2]; 2];
+    let sgn = |rng: &mut Rng| if rng.uniform(0.0, 1.0) < 0.5 { -1.0 } else { 1.0 };
+    for trial in 0..20_000 {
+        let mut diag = || sgn(&mut rng) * rng.uniform(1.0, 100.0);
+        let d: [f64; 6] = core::array::from_fn(|_| diag());
+        let mut coupling = |k: f64| sgn(&mut rng) * rng.uniform(0.0, 1.5) * k;
+        let (m15, m51) = (coupling(d[1].abs()), coupling(d[1].abs()));
+        let (m24, m42) = (coupling(d[2].abs()), coupling(d[2].abs()));
+        let mut m =
+            MassEntries { m00: d[0], m11: d[1], m15, m51, m55: d[5], m22: d[2], m24, m42, m44: d[4], m33: d[3] };
+        if trial % 100 == 0 {
+            m.m51 = -m.m11; // a tie: no swap
+            m.m42 = m.m22;
+        }
+        // Well-conditioned: each 2 x 2 block's determinant is not small against its entries.
+        let det_ok =
+            |a: f64, b: f64, c: f64, d: f64| (a * d - b * c).abs() > 0.05 * (a.abs() + b.abs()) * (c.abs() + d.abs());
+        if !det_ok(m.m11, m.m15, m.m51, m.m55) || !det_ok(m.m22, m.m24, m.m42, m.m44) {
+            continue;
+        }
+        let lu = MassLu::new(m);
+        assert!(lu.fast, "{m:?}");
+        if trial % 100 == 0 {
+            assert!(!lu.swap_vr && !lu.swap_wq, "a tie keeps the first row");
+        }
+        swaps[usize::from(lu.swap_vr)][usize::from(lu.swap_wq)] += 1;
+        let f: [f64; 6] = core::array::from_fn(|_| rng.uniform(-1e3, 1e3));
+        let a = lu.solve_blocks(&f).expect("the block path");
+        assert_eq!(canon(&a), canon(&dense_solve(&m, &f)), "{m:?}, f = {f:?}");
+        worst_res = worst_res.max(residual_ulps(&m, &a, &f));
+    }
+    assert!(swaps.iter().flatten().all(|&n| n > 1000), "pivot combinations {swaps:?}");
+    assert!(worst_res <= 32.0, "residual {worst_res} eps");
+    // (3) Degenerate entries and right-hand sides: whatever path is taken, the dense bits.
+    let specials = [0.0, -0.0, 5e-324, 1e-310, 1e-300, 1.0, -3.0, 65.98, 1e300, -1e300, f64::INFINITY, f64::NAN];
+    let pick = |rng: &mut Rng| specials[(rng.uniform(0.0, specials.len() as f64) as usize).min(specials.len() - 1)];
+    let mut fallbacks = 0;
+    for trial in 0..50_000 {
+        let base = MassEntries::new(&Params::preset_a(), &[0.177, 3.45, 3.45]);
+        let mut e =
+            [base.m00, base.m11, base.m15, base.m51, base.m55, base.m22, base.m24, base.m42, base.m44, base.m33];
+        for _ in 0..(trial % 4) {
+            let i = (rng.uniform(0.0, 10.0) as usize).min(9);
+            e[i] = pick(&mut rng);
+        }
+        let m = MassEntries {
+            m00: e[0],
+            m11: e[1],
+            m15: e[2],
+            m51: e[3],
+            m55: e[4],
+            m22: e[5],
+            m24: e[6],
+            m42: e[7],
+            m44: e[8],
+            m33: e[9],
+        };
+        let mut f: [f64; 6] = core::array::from_fn(|_| rng.uniform(-10.0, 10.0));
+        for _ in 0..(trial % 3) {
+            f[(rng.uniform(0.0, 6.0) as usize).min(5)] = pick(&mut rng);
+        }
+        let lu = MassLu::new(m);
+        if lu.solve_blocks(&f).is_none() {
+            fallbacks += 1;
+        }
+        assert_eq!(canon(&lu.solve(&f)), canon(&dense_solve(&m, &f)), "{m:?}, f = {f:?}");
+    }
+    assert!(fallbacks > 10_000, "only {fallbacks} fallbacks: the edge cases were not exercised");
+    // Singular matrices give NaN (no panic): a zero diagonal, a singular 2 x 2 block.
+    let base = MassEntries::new(&Params::preset_a(), &[0.177, 3.45, 3.45]);
+    let f = [1.0; 6];
+    for m in [
+        MassEntries { m00: 0.0, ..base },
+        MassEntries { m33: 0.0, ..base },
+        MassEntries { m11: 2.0, m15: 3.0, m51: 4.0, m55: 6.0, ..base },
+        MassEntries { m22: 1.0, m24: 1.0, m42: 1.0, m44: 1.0, ..base },
+    ] {
+        assert!(MassLu::new(m).solve(&f).iter().all(|v| v.is_nan()), "{m:?}");
+    }
+}
+
+/// `cmg_momentum` and `cmg_jacobian` as they were written with separate `libm::sin` and
+/// `libm::cos` calls: the reference for the shared-trig evaluation.
+fn reference_cluster(beta: f64, j0: f64, delta: &[f64; 4]) -> ([f64; 3], [[f64; 4]; 3]) {
+    let (cb, sb) = (libm::cos(beta), libm::sin(beta));
+    let s = delta.map(libm::sin);
+    let c = delta.map(libm::cos);
+    let h = [
+        j0 * (-cb * s[0] - c[1] + cb * s[2] + c[3]),
+        j0 * (c[0] - cb * s[1] - c[2] + cb * s[3]),
+        j0 * (sb * (s[0] + s[1] + s[2] + s[3])),
+    ];
+    let cm = [
+        [-cb * c[0], s[1], cb * c[2], -s[3]],
+        [-s[0], -cb * c[1], s[2], cb * c[3]],
+        [sb * c[0], sb * c[1], sb * c[2], sb * c[3]],
+    ];
+    (h, cm)
+}
+
+/// [`derivatives`] evaluated the straightforward way: every term from scratch at every call
+/// (separate sin and cos, the public time-dependent functions, the dense mass matrix solved
+/// by nalgebra's LU), as the function read before its terms were shared.
+fn reference_derivatives(p: &Params, t: f64, x: &[f64; NX], u: &Inputs) -> [f64; NX] {
+    let q = quat(x);
+    let nu1 = [x[I_NU1], x[I_NU1 + 1], x[I_NU1 + 2]];
+    let nu2 = [x[I_NU2], x[I_NU2 + 1], x[I_NU2 + 2]];
+    let delta = [x[I_DELTA], x[I_DELTA + 1], x[I_DELTA + 2], x[I_DELTA + 3]];
+    let e = rotation(&q);
+    let deta1 = mat3_vec(&e, &nu1);
+    let xi = [q[0], q[1], q[2]];
+    let xi_x_nu2 = cross(&xi, &nu2);
+    let dxi: [f64; 3] = core::array::from_fn(|k| 0.5 * (q[3] * nu2[k] + xi_x_nu2[k]));
+    let deta = -0.5 * dot(&xi, &nu2);
+    let ddelta = applied_rates(p, &u.delta_dot_cmd);
+    let (fx, fk) = hydrodynamics(p, &e, &nu1, &nu2, u.tau_u);
+    let i_t = inertia(p, t);
+    let di_t = inertia_rate(p, t);
+    let d = disturbance(p, t, &nu2);
+    let (h, c) = reference_cluster(p.beta, p.j0, &delta);
+    let c_dd = mat34_vec(&c, &ddelta);
+    let nu2_x_nu1 = cross(&nu2, &nu1);
+    let l_body: [f64; 3] = core::array::from_fn(|k| i_t[k] * nu2[k] + h[k]);
+    let gyro = cross(&nu2, &l_body);
+    let mut f = Vector6::<f64>::zeros();
+    for k in 0..3 {
+        f[k] = -p.m * nu2_x_nu1[k] + fx[k];
+        f[3 + k] = fk[k] + d[k] + u.d_ext[k] - p.j0 * c_dd[k] - gyro[k] - di_t[k] * nu2[k];
+    }
+    let acc = solve6(mass_matrix(p, t), f);
+    let mut dx = [0.0; NX];
+    dx[I_POS..I_POS + 3].copy_from_slice(&deta1);
+    dx[I_QUAT..I_QUAT + 3].copy_from_slice(&dxi);
+    dx[I_QUAT + 3] = deta;
+    dx[I_NU1..I_NU1 + 3].copy_from_slice(&acc[0..3]);
+    dx[I_NU2..I_NU2 + 3].copy_from_slice(&acc[3..6]);
+    dx[I_DELTA..I_DELTA + 4].copy_from_slice(&ddelta);
+    dx
+}
+
+/// Classic RK4 on [`reference_derivatives`], four independent evaluations.
+fn reference_rk4_step(p: &Params, t: f64, x: &mut [f64; NX], u: &Inputs, h: f64) {
+    let half = 0.5 * h;
+    let k1 = reference_derivatives(p, t, x, u);
+    let x2: [f64; NX] = core::array::from_fn(|i| x[i] + half * k1[i]);
+    let k2 = reference_derivatives(p, t + half, &x2, u);
+    let x3: [f64; NX] = core::array::from_fn(|i| x[i] + half * k2[i]);
+    let k3 = reference_derivatives(p, t + half, &x3, u);
+    let x4: [f64; NX] = core::array::from_fn(|i| x[i] + h * k3[i]);
+    let k4 = reference_derivatives(p, t + h, &x4, u);
+    let h6 = h / 6.0;
+    for i in 0..NX {
+        x[i] += h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+    normalise_quaternion(x);
+}
+
+/// [`outputs`] evaluated the straightforward way.
+fn reference_outputs(p: &Params, t: f64, x: &[f64; NX], u: &Inputs) -> Vec<f64> {
+    let nu2 = [x[I_NU2], x[I_NU2 + 1], x[I_NU2 + 2]];
+    let e = rotation(&quat(x));
+    let (h_cmg, c) = reference_cluster(p.beta, p.j0, &[x[I_DELTA], x[I_DELTA + 1], x[I_DELTA + 2], x[I_DELTA + 3]]);
+    let delta_dot = applied_rates(p, &u.delta_dot_cmd);
+    let tau_cmg = mat34_vec(&c, &delta_dot).map(|v| -p.j0 * v);
+    let i_t = inertia(p, t);
+    let l_body: [f64; 3] = core::array::from_fn(|k| i_t[k] * nu2[k] + h_cmg[k]);
+    let o = Outputs {
+        euler: euler_from_rotation(&e),
+        h_cmg,
+        tau_cmg,
+        delta_dot,
+        d: disturbance(p, t, &nu2),
+        sing_measure: singular_measure(&c),
+        l_earth: mat3_vec(&e, &l_body),
+    };
+    outputs_vec(&o)
+}
+
+fn outputs_vec(o: &Outputs) -> Vec<f64> {
+    let v = o.euler.iter().chain(&o.h_cmg).chain(&o.tau_cmg).chain(&o.delta_dot).chain(&o.d).chain(&o.l_earth);
+    v.copied().chain([o.sing_measure]).collect()
+}
+
+/// The shared evaluation (time terms once per distinct stage time, gimbal trig once per
+/// distinct set of angles, `sincos`, the block solve) is bit for bit the straightforward one:
+/// `derivatives`, `outputs` and `rk4_step` at random states, times and inputs, and `advance`
+/// with several substeps per communication step against `reference_rk4_step` at the
+/// documented substep times, for parameter sets that exercise every branch: the presets,
+/// vacuum (zero couplings), swapped pivots in both blocks, `w_d != w_i` (no shared sine),
+/// time-varying inertia and actuator faults; states include exact zeros (a vehicle at rest).
+#[test]
+fn shared_evaluation_is_bit_identical_to_the_straightforward_one() {
+    let mut rng = Rng(0x5a5e);
+    let case2 = Params::preset_a().case2();
+    let sets = [
+        Params::preset_a(),
+        Params::preset_b(),
+        case2,
+        case2.without_environment(),
+        Params { n_vd: -80.0, m_wd: -90.0, ..case2 },
+        Params { w_d: [0.13, 0.2, 0.31], ..case2 },
+        Params { dead_zone: 0.05, effectiveness: [1.0, 0.5, 0.0, 1.0], stuck: [false, false, false, true], ..case2 },
+    ];
+    for p in sets {
+        for trial in 0..2000 {
+            let mut x: [f64; NX] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
+            if trial % 10 == 0 {
+                x[I_NU1..I_NU2 + 3].copy_from_slice(&[0.0, -0.0, 0.0, 0.0, -0.0, 0.0]);
+            }
+            normalise_quaternion(&mut x);
+            let cmd = core::array::from_fn(|_| if trial % 7 == 0 { 0.0 } else { rng.uniform(-3.0, 3.0) });
+            let u = Inputs {
+                delta_dot_cmd: cmd,
+                tau_u: rng.uniform(-5.0, 5.0),
+                d_ext: [0.0, rng.uniform(-1.0, 1.0), -0.0],
+            };
+            let t = if trial % 13 == 0 { 0.0 } else { rng.uniform(-10.0, 1e4) };
+            assert_eq!(canon(&derivatives(&p, t, &x, &u)), canon(&reference_derivatives(&p, t, &x, &u)), "{x:?}");
+            assert_eq!(canon(&outputs_vec(&outputs(&p, t, &x, &u))), canon(&reference_outputs(&p, t, &x, &u)));
+            let (mut a, mut b) = (x, x);
+            rk4_step(&p, t, &mut a, &u, 1e-3);
+            reference_rk4_step(&p, t, &mut b, &u, 1e-3);
+            assert_eq!(canon(&a), canon(&b), "rk4_step from {x:?} at t = {t}");
+        }
+        // advance, 1 s in communication steps of 0.01 with 10 and 4 substeps (the time terms
+        // of a substep's end are reused where the next start time has the same bits).
+        for h_max in [1e-3, 3e-3] {
+            let x0 = state([0.1, -0.2, 0.3, 0.9], [0.5, 0.1, -0.2], [0.1, -0.2, 0.3], [0.1, -0.2, 0.3, 0.4]);
+            let (mut a, mut b) = (x0, x0);
+            let big_h = 0.01;
+            for k in 0..100 {
+                let t = 0.37 + k as f64 * big_h;
+                let u = gimbal_inputs([0.3 * libm::sin(t), -0.2, 0.25, -0.1 * libm::cos(1.3 * t)]);
+                let n = advance(&p, t, &mut a, &u, big_h, h_max);
+                for j in 0..n {
+                    reference_rk4_step(&p, t + j as f64 * (big_h / n as f64), &mut b, &u, big_h / n as f64);
+                }
+                assert_eq!(canon(&a), canon(&b), "advance, step {k}, h_max {h_max}");
+            }
+        }
+    }
+}
