@@ -11,6 +11,8 @@ use crate::variables::{self as v, VARIABLES, at};
 #[derive(Clone, Debug, PartialEq)]
 pub struct Controller {
     x: law::State,
+    /// The law's parameters, read from the values when built and on `parameters_changed`.
+    p: Params,
 }
 
 /// Names of the states, for error messages.
@@ -121,11 +123,11 @@ impl Model for Controller {
         if norm.is_nan() || norm <= 1e-6 {
             return Err(format!("desired initial quaternion q_d0 = {q0:?} has norm {norm}, cannot be normalised"));
         }
-        Ok(Controller { x: law::initial_state(&p, start_time, &measured_from(values)) })
+        Ok(Controller { x: law::initial_state(&p, start_time, &measured_from(values)), p })
     }
 
     fn do_step(&mut self, values: &[f64], t: f64, h: f64) -> Result<(), String> {
-        let p = params_from(values);
+        let p = &self.p;
         if h / p.h_int >= law::MAX_SUBSTEPS as f64 {
             return Err(format!(
                 "communicationStepSize = {h} would take more than {} internal steps of h_int = {}; use shorter communication steps or a larger h_int",
@@ -133,13 +135,12 @@ impl Model for Controller {
                 p.h_int
             ));
         }
-        law::advance(&p, t, &mut self.x, &measured_from(values), h);
+        law::advance(p, t, &mut self.x, &measured_from(values), h);
         Ok(())
     }
 
     fn outputs(&self, values: &mut [f64], t: f64) {
-        let p = params_from(values);
-        let o = law::outputs(&p, t, &self.x, &measured_from(values));
+        let o = law::outputs(&self.p, t, &self.x, &measured_from(values));
         values[v::DELTA_DOT_CMD..v::DELTA_DOT_CMD + 4].copy_from_slice(&o.delta_dot_cmd);
         values[v::TAU_D..v::TAU_D + 3].copy_from_slice(&o.tau_d);
         values[v::TAU_SAT..v::TAU_SAT + 3].copy_from_slice(&o.tau_sat);
@@ -157,6 +158,10 @@ impl Model for Controller {
         values[v::SING_MEASURE] = o.sing_measure;
         values[v::CONSTRAINT_ERR] = o.constraint_err;
         values[v::SINGULAR] = if o.singular { 1.0 } else { 0.0 };
+    }
+
+    fn parameters_changed(&mut self, values: &[f64]) {
+        self.p = params_from(values);
     }
 
     fn states(&self) -> &[f64] {

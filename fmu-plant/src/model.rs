@@ -10,6 +10,8 @@ use crate::variables::{self as v, VARIABLES};
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plant {
     x: [f64; NX],
+    /// The parameters, read from the values when built and on `parameters_changed`.
+    p: Params,
 }
 
 /// The most internal steps one `fmi2DoStep` may take (about 5 s of CPU time), so that an
@@ -143,7 +145,7 @@ impl Model for Plant {
     }
 
     fn new(values: &[f64], _start_time: f64) -> Result<Self, String> {
-        Ok(Plant { x: initial_state(values)? })
+        Ok(Plant { x: initial_state(values)?, p: params_from(values) })
     }
 
     fn do_step(&mut self, values: &[f64], t: f64, h: f64) -> Result<(), String> {
@@ -154,16 +156,14 @@ impl Model for Plant {
                 "communicationStepSize = {h} would take {n} internal steps of h_max = {h_max} (limit {MAX_SUBSTEPS}); use shorter communication steps or a larger h_max"
             ));
         }
-        let p = params_from(values);
         let u = inputs_from(values);
-        physics::advance(&p, t, &mut self.x, &u, h, h_max);
+        physics::advance(&self.p, t, &mut self.x, &u, h, h_max);
         Ok(())
     }
 
     fn outputs(&self, values: &mut [f64], t: f64) {
-        let p = params_from(values);
         let u = inputs_from(values);
-        let o = physics::outputs(&p, t, &self.x, &u);
+        let o = physics::outputs(&self.p, t, &self.x, &u);
         let x = &self.x;
         values[v::ETA1..v::ETA1 + 3].copy_from_slice(&x[physics::I_POS..physics::I_POS + 3]);
         values[v::Q..v::Q + 4].copy_from_slice(&x[physics::I_QUAT..physics::I_QUAT + 4]);
@@ -177,6 +177,10 @@ impl Model for Plant {
         values[v::D..v::D + 3].copy_from_slice(&o.d);
         values[v::SING_MEASURE] = o.sing_measure;
         values[v::L_EARTH..v::L_EARTH + 3].copy_from_slice(&o.l_earth);
+    }
+
+    fn parameters_changed(&mut self, values: &[f64]) {
+        self.p = params_from(values);
     }
 
     fn states(&self) -> &[f64] {
@@ -277,6 +281,7 @@ mod tests {
         }
         let before = plant.x;
         values[v::STUCK] = 1.0; // fault injected at t = 0.1 s
+        plant.parameters_changed(&values); // what the runtime does after a parameter is set
         for k in 10..20 {
             plant.do_step(&values, k as f64 * h, h).unwrap();
         }

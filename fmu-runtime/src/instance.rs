@@ -246,6 +246,8 @@ pub struct Instance<M: Model> {
     /// `M::check_values` accepted the values and no parameter changed since: fmi2DoStep
     /// skips the check (inputs, which change every step, are not parameters).
     params_checked: bool,
+    /// The model has been told of the last parameter change (`Model::parameters_changed`).
+    params_synced: bool,
     start_time: f64,
     stop_time: Option<f64>,
     time: f64,
@@ -282,6 +284,7 @@ impl<M: Model> Instance<M> {
             outputs_stale: true,
             state_outputs_stale: true,
             params_checked: false,
+            params_synced: false,
             start_time: 0.0,
             stop_time: None,
             time: 0.0,
@@ -478,6 +481,7 @@ impl<M: Model> Instance<M> {
         match M::new(&self.values, self.start_time) {
             Ok(m) => {
                 self.model = Some(m);
+                self.params_synced = true;
                 Ok(())
             }
             Err(e) => Err(self.fail(f, &format!("cannot initialize at t = {}: {e}", self.start_time))),
@@ -576,7 +580,11 @@ impl<M: Model> Instance<M> {
     /// they are all finite, makes them the values (a swap, no allocation). Otherwise the
     /// values keep their last good outputs and the call is refused.
     fn accept_outputs(&mut self, f: Func, t: f64) -> Result<(), Status> {
-        let Some(model) = &self.model else { return Ok(()) };
+        let Some(model) = &mut self.model else { return Ok(()) };
+        if !self.params_synced {
+            model.parameters_changed(&self.values);
+            self.params_synced = true;
+        }
         model.outputs(&mut self.scratch, t);
         // Inputs and parameters are finite (set_values refuses anything else), so when every
         // value is finite, so are the outputs: one pass over the values instead of over the
@@ -728,6 +736,7 @@ impl<M: Model> Instance<M> {
                 changed = true;
                 if M::variables()[vr as usize].causality != Causality::Input {
                     self.params_checked = false;
+                    self.params_synced = false;
                 }
             }
         }
@@ -812,6 +821,10 @@ impl<M: Model> Instance<M> {
         let Some(model) = self.model.as_mut() else {
             return self.fail(F, "internal: no model in StepComplete");
         };
+        if !self.params_synced {
+            model.parameters_changed(&self.values);
+            self.params_synced = true;
+        }
         let backup = model.clone();
         let result = model.do_step(&self.values, t, h);
         let bad_state = model.states().iter().position(|x| !x.is_finite());
@@ -944,6 +957,7 @@ impl<M: Model> Instance<M> {
         self.outputs_stale = s.outputs_stale;
         self.state_outputs_stale = true;
         self.params_checked = false;
+        self.params_synced = false;
         if s.mode == Mode::Error {
             self.log(
                 Status::Warning,

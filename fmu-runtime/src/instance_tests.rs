@@ -9,6 +9,8 @@ use crate::vars::{DefaultExperiment, ModelInfo, Variability, Variable, numbered}
 #[derive(Clone, Debug)]
 struct Toy {
     x: [f64; 1],
+    /// k as last told by `parameters_changed` (so the tests see whether the runtime tells).
+    k: f64,
 }
 
 const RAW: &[Variable] = &[
@@ -45,13 +47,16 @@ impl Model for Toy {
         &["x"]
     }
     fn new(values: &[f64], _t: f64) -> Result<Self, String> {
-        Ok(Toy { x: [values[X0 as usize]] })
+        Ok(Toy { x: [values[X0 as usize]], k: values[K as usize] })
     }
     fn do_step(&mut self, values: &[f64], _t: f64, h: f64) -> Result<(), String> {
-        let (k, u) = (values[K as usize], values[U as usize]);
+        let (k, u) = (self.k, values[U as usize]);
         // Exact solution of x' = -k x + u over h (k > 0), or x + u h for k = 0.
         self.x[0] = if k > 0.0 { u / k + (self.x[0] - u / k) * libm::exp(-k * h) } else { self.x[0] + u * h };
         Ok(())
+    }
+    fn parameters_changed(&mut self, values: &[f64]) {
+        self.k = values[K as usize];
     }
     fn outputs(&self, values: &mut [f64], _t: f64) {
         values[X as usize] = self.x[0];

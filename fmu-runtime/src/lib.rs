@@ -64,6 +64,11 @@ pub trait Model: Sized + Send + Clone + 'static {
     /// every output. The model's `outputs` must write the same numbers (tested per model).
     /// Default: none.
     const STATE_OUTPUTS: &'static [(usize, usize, usize)] = &[];
+    /// Told, before the next `do_step` or `outputs`, that parameters may have changed since
+    /// the model was built or last told (never called for a change of inputs only), so a
+    /// model can keep what it derives from parameters instead of reading them on every call.
+    /// Default: nothing (a model that reads parameters from `values` every time).
+    fn parameters_changed(&mut self, _values: &[f64]) {}
     /// Checks the values of parameters before the model is built or stepped, beyond the
     /// per-variable min/max the runtime checks itself. Default: no further check.
     fn check_values(_values: &[f64]) -> Result<(), String> {
