@@ -10,6 +10,8 @@ use crate::variables::{self as v, VARIABLES};
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plant {
     x: [f64; NX],
+    /// The parameters, read from the values when built and on `parameters_changed`.
+    p: Params,
 }
 
 /// The most internal steps one `fmi2DoStep` may take (about 5 s of CPU time), so that an
@@ -126,6 +128,14 @@ impl Model for Plant {
         can_serialize_fmu_state: true,
     };
 
+    const STATE_OUTPUTS: &'static [(usize, usize, usize)] = &[
+        (v::ETA1, physics::I_POS, 3),
+        (v::Q, physics::I_QUAT, 4),
+        (v::NU1, physics::I_NU1, 3),
+        (v::NU2, physics::I_NU2, 3),
+        (v::DELTA, physics::I_DELTA, 4),
+    ];
+
     fn variables() -> &'static [Variable] {
         &VARIABLES
     }
@@ -135,7 +145,7 @@ impl Model for Plant {
     }
 
     fn new(values: &[f64], _start_time: f64) -> Result<Self, String> {
-        Ok(Plant { x: initial_state(values)? })
+        Ok(Plant { x: initial_state(values)?, p: params_from(values) })
     }
 
     fn do_step(&mut self, values: &[f64], t: f64, h: f64) -> Result<(), String> {
@@ -146,16 +156,14 @@ impl Model for Plant {
                 "communicationStepSize = {h} would take {n} internal steps of h_max = {h_max} (limit {MAX_SUBSTEPS}); use shorter communication steps or a larger h_max"
             ));
         }
-        let p = params_from(values);
         let u = inputs_from(values);
-        physics::advance(&p, t, &mut self.x, &u, h, h_max);
+        physics::advance(&self.p, t, &mut self.x, &u, h, h_max);
         Ok(())
     }
 
     fn outputs(&self, values: &mut [f64], t: f64) {
-        let p = params_from(values);
         let u = inputs_from(values);
-        let o = physics::outputs(&p, t, &self.x, &u);
+        let o = physics::outputs(&self.p, t, &self.x, &u);
         let x = &self.x;
         values[v::ETA1..v::ETA1 + 3].copy_from_slice(&x[physics::I_POS..physics::I_POS + 3]);
         values[v::Q..v::Q + 4].copy_from_slice(&x[physics::I_QUAT..physics::I_QUAT + 4]);
@@ -171,6 +179,10 @@ impl Model for Plant {
         values[v::L_EARTH..v::L_EARTH + 3].copy_from_slice(&o.l_earth);
     }
 
+    fn parameters_changed(&mut self, values: &[f64]) {
+        self.p = params_from(values);
+    }
+
     fn states(&self) -> &[f64] {
         &self.x
     }
@@ -183,7 +195,30 @@ impl Model for Plant {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmu_runtime::vars::check_table;
+    use fmu_runtime::vars::{ParameterSet, check_table};
+
+    /// The runtime copies `STATE_OUTPUTS` from the states for reads of those outputs only;
+    /// `outputs` must write the same numbers, and the blocks must name output variables.
+    #[test]
+    fn state_outputs_are_what_outputs_writes() {
+        let cmd: ParameterSet = &[("delta_dot_cmd[1]", 0.3), ("delta_dot_cmd[3]", -0.2)];
+        let values = v::with_set(fmu_runtime::start_values::<Plant>(), cmd);
+        let mut plant = Plant::new(&values, 0.0).unwrap();
+        for k in 0..5 {
+            plant.do_step(&values, k as f64 * 0.01, 0.01).unwrap();
+        }
+        let mut full = values.clone();
+        plant.outputs(&mut full, 0.05);
+        let mut covered = 0;
+        for &(v0, i0, n) in Plant::STATE_OUTPUTS {
+            for k in 0..n {
+                assert_eq!(full[v0 + k].to_bits(), plant.states()[i0 + k].to_bits(), "{}", VARIABLES[v0 + k].name);
+                assert_eq!(VARIABLES[v0 + k].causality, fmu_runtime::vars::Causality::Output);
+                covered += 1;
+            }
+        }
+        assert_eq!(covered, physics::NX, "every state is an output");
+    }
 
     #[test]
     fn table_is_sound() {
@@ -246,6 +281,7 @@ mod tests {
         }
         let before = plant.x;
         values[v::STUCK] = 1.0; // fault injected at t = 0.1 s
+        plant.parameters_changed(&values); // what the runtime does after a parameter is set
         for k in 10..20 {
             plant.do_step(&values, k as f64 * h, h).unwrap();
         }
