@@ -2726,10 +2726,20 @@ fn continue_after(c: &Ctx<'_, '_>, state: Reach, before: &[f64]) -> String {
         bump(&c.h.tally.errors);
         Some(format!("refused by {function}: {}", classify(&reason.text()[function.len() + 2..])))
     };
-    let check_outputs = || {
+    // Outputs are computed at the first read after a step or a set: that read is the call
+    // that refuses a non-finite output, and the values keep the last good outputs (`last_good`).
+    let read_outputs = |last_good: Option<&[f64]>| -> Option<String> {
         let (st, y) = inst.get_real(&fut.out_real);
-        assert_eq!(st, OK);
+        if let Some(o) = refused(st, "fmi2GetReal") {
+            if let Some(last_good) = last_good {
+                let (_, after) = inst.get_real(&fut.out_real);
+                let same = last_good.iter().zip(&after).all(|(a, b)| a.to_bits() == b.to_bits());
+                assert!(same, "{name}: a refused read changed the outputs of the last successful read");
+            }
+            return Some(o);
+        }
         assert!(y.iter().all(|v| v.is_finite()), "{name}: fmi2OK with non-finite outputs");
+        None
     };
     if state == Reach::I {
         expect_ok(inst.setup(None, 0.0, None), inst, "setup");
@@ -2743,7 +2753,9 @@ fn continue_after(c: &Ctx<'_, '_>, state: Reach, before: &[f64]) -> String {
         if let Some(o) = refused(st, "fmi2ExitInitializationMode") {
             return o;
         }
-        check_outputs();
+        if let Some(o) = read_outputs(None) {
+            return o;
+        }
         for i in 0..K {
             let before = inst.get_real(&fut.out_real).1;
             let st = inst.do_step(fut.t(i), fut.h);
@@ -2755,7 +2767,9 @@ fn continue_after(c: &Ctx<'_, '_>, state: Reach, before: &[f64]) -> String {
                 );
                 return o;
             }
-            check_outputs();
+            if let Some(o) = read_outputs(Some(&before)) {
+                return o;
+            }
         }
     } else {
         let unchanged = |last_good: &[f64]| {
@@ -2776,7 +2790,9 @@ fn continue_after(c: &Ctx<'_, '_>, state: Reach, before: &[f64]) -> String {
             unchanged(&now);
             return o;
         }
-        check_outputs();
+        if let Some(o) = read_outputs(Some(&now)) {
+            return o;
+        }
     }
     "accepted; every later call fmi2OK with finite outputs".into()
 }
@@ -2788,7 +2804,7 @@ fn classify(msg: &str) -> String {
     } else if msg.contains("became") {
         "a state became non-finite in the step (rolled back)".into()
     } else if msg.contains("is not finite at t") {
-        "an output is not finite (rolled back)".into()
+        "an output is not finite (the read is refused, the last good outputs kept)".into()
     } else if msg.contains("internal steps") {
         "too many internal steps".into()
     } else if let Some(rest) = msg.strip_prefix("cannot initialize at t = 0: ") {

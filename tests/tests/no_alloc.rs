@@ -4,10 +4,10 @@
 //! Both FMUs are linked into this test binary (so this binary's allocator is theirs) and
 //! called through the C ABI functions of `fmu_runtime::ffi`, monomorphised for each model:
 //! every function of a crate's `fmi2_exports` is a one-line `extern "C"` wrapper of exactly
-//! these (`fmi2DoStep` is `ffi::do_step::<M>`, ...). The wrappers themselves cannot be used
-//! for two FMUs in one binary: their unmangled names collide and the linker keeps one
-//! definition of each (measured: the test binary then holds a single `fmi2Instantiate`,
-//! which refuses the other model's GUID). Instantiation and
+//! these (`fmi2DoStep` is `ffi::do_step::<M>`, ...). In this binary the wrappers have
+//! mangled names (the `fmi2*` names are unmangled only in the packaged cdylibs, built with
+//! the feature `export-symbols`; `tests/tests/rlib_symbols.rs`), so the per-model functions
+//! are the direct way to reach both models. Instantiation and
 //! initialization may allocate; then the counter is armed on this thread only (the test
 //! harness's other threads allocate freely) and the closed loop of `scripts/closed_loop.py`
 //! runs for 2 000 communication steps of 1 ms: per step, get the plant's 14 measured

@@ -8,8 +8,8 @@
 //! (`scripts/bench.sh`, `docs/PERFORMANCE.md`).
 //!
 //! The variables come from the checked-in model descriptions (`modelDescription/*.xml`,
-//! which a packaging test keeps equal to the generated ones), not from the model crates:
-//! a cdylib that linked a model crate would carry that crate's `fmi2*` symbols too.
+//! which a packaging test keeps equal to the generated ones), not from the model crates, so
+//! a do-nothing FMU carries no model code at all.
 //! Units, display units and dependencies are dropped (they cost nothing at run time).
 
 use std::marker::PhantomData;
