@@ -10,8 +10,9 @@
 //! Groups (each `c_abi` against `native`; throughput = communication steps per iteration):
 //! - `plant_step`: one plant `fmi2DoStep` at h = 1 ms (open loop, a fixed gimbal-rate
 //!   command) against `physics::advance`;
-//! - `controller_step`: one controller `fmi2DoStep` with the measurement held (the Case 1
-//!   closed loop's at t = 1 s) against `law::advance` + `law::outputs`;
+//! - `controller_step`: one controller `fmi2DoStep` and the read of its 4 commands with the
+//!   measurement held (the Case 1 closed loop's at t = 1 s) against `law::advance` +
+//!   `law::outputs`;
 //! - `case1_closed_loop_60s`: the Case 1 closed loop, 60 s at h = 1 ms (60 000 steps,
 //!   instantiation and initialization included), exchanging what `scripts/closed_loop.py`
 //!   exchanges, against the same loop in plain Rust;
@@ -85,15 +86,18 @@ fn controller_step(c: &mut Criterion, pair: &Pair) {
     assert_eq!(slave.set_real(&pair.ctrl.vrs(&PLANT_TO_CTRL), &meas), OK);
     slave.exit_init();
     let mut i = 0usize;
+    let cmd_vrs = pair.ctrl.vrs(&CTRL_TO_PLANT);
+    let mut cmd = [0.0; 4];
+    // The step and the read of the command: the FMU computes its outputs at the first read
+    // after a step, the native side calls law::outputs.
     g.bench_function("c_abi", |b| {
         b.iter(|| {
-            let s = slave.do_step(i as f64 * H, H);
+            let s = slave.do_step(i as f64 * H, H) | slave.get_real(&cmd_vrs, &mut cmd);
             i += 1;
-            black_box(s)
+            black_box((s, cmd))
         })
     });
-    let mut cmd = [0.0; 4];
-    assert_eq!(slave.get_real(&pair.ctrl.vrs(&CTRL_TO_PLANT), &mut cmd), OK);
+    assert_eq!(slave.get_real(&cmd_vrs, &mut cmd), OK);
     assert!(cmd.iter().all(|v| v.is_finite()));
     drop(slave);
 
