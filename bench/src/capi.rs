@@ -8,27 +8,12 @@ use std::ffi::CString;
 use std::path::{Path, PathBuf};
 
 use fmu_runtime::ffi::{
-    fmi2Boolean, fmi2CallbackFunctions, fmi2Component, fmi2Real, fmi2Status, fmi2String, fmi2Type, fmi2ValueReference,
+    fmi2CallbackFunctions, fmi2Component, fmi2DoStepTYPE as DoStepFn, fmi2EnterInitializationModeTYPE as SimpleFn,
+    fmi2FreeInstanceTYPE as FreeFn, fmi2GetRealTYPE as GetRealFn, fmi2InstantiateTYPE as InstantiateFn,
+    fmi2SetRealTYPE as SetRealFn, fmi2SetupExperimentTYPE as SetupFn, fmi2Status, fmi2Type,
 };
 
 use crate::{CTRL_TO_PLANT, PLANT_TO_CTRL};
-
-type InstantiateFn = unsafe extern "C" fn(
-    fmi2String,
-    fmi2Type,
-    fmi2String,
-    fmi2String,
-    *const fmi2CallbackFunctions,
-    fmi2Boolean,
-    fmi2Boolean,
-) -> fmi2Component;
-type FreeFn = unsafe extern "C" fn(fmi2Component);
-type SetupFn =
-    unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status;
-type SimpleFn = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
-type GetRealFn = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status;
-type SetRealFn = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Real) -> fmi2Status;
-type DoStepFn = unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status;
 
 /// `fmi2OK`.
 pub const OK: fmi2Status = 0;

@@ -90,6 +90,29 @@ pub struct fmi2CallbackFunctions {
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
 
+// Function types of `fmi2FunctionTypes.h` for the functions a co-simulation master calls
+// through pointers (tests and benchmarks). `export_fmi2!` checks at compile time that its
+// functions have exactly these types.
+pub type fmi2InstantiateTYPE = unsafe extern "C" fn(
+    fmi2String,
+    fmi2Type,
+    fmi2String,
+    fmi2String,
+    *const fmi2CallbackFunctions,
+    fmi2Boolean,
+    fmi2Boolean,
+) -> fmi2Component;
+pub type fmi2FreeInstanceTYPE = unsafe extern "C" fn(fmi2Component);
+pub type fmi2SetupExperimentTYPE =
+    unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status;
+/// `fmi2EnterInitializationMode`, `fmi2ExitInitializationMode`, `fmi2Terminate`, `fmi2Reset`.
+pub type fmi2EnterInitializationModeTYPE = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
+pub type fmi2GetRealTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status;
+pub type fmi2SetRealTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Real) -> fmi2Status;
+pub type fmi2DoStepTYPE = unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status;
+
 /// `fmi2EventInfo` (Model Exchange; only for the refused `fmi2NewDiscreteStates`).
 #[repr(C)]
 pub struct fmi2EventInfo {
@@ -1406,6 +1429,16 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe { model_exchange_only::<M>(c, "fmi2GetNominalsOfContinuousStates") }
             }
+
+            // The exports have the standard's function types (the aliases above).
+            const _: [fmi2InstantiateTYPE; 1] = [fmi2Instantiate];
+            const _: [fmi2FreeInstanceTYPE; 1] = [fmi2FreeInstance];
+            const _: [fmi2SetupExperimentTYPE; 1] = [fmi2SetupExperiment];
+            const _: [fmi2EnterInitializationModeTYPE; 4] =
+                [fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2Terminate, fmi2Reset];
+            const _: [fmi2GetRealTYPE; 1] = [fmi2GetReal];
+            const _: [fmi2SetRealTYPE; 1] = [fmi2SetReal];
+            const _: [fmi2DoStepTYPE; 1] = [fmi2DoStep];
         }
     };
 }

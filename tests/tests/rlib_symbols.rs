@@ -14,23 +14,11 @@ use std::ffi::CString;
 
 use auv_cmg_plant::fmi2_exports as plant;
 use fmu_runtime::ffi::{
-    fmi2Boolean, fmi2CallbackFunctions, fmi2Component, fmi2Real, fmi2Status, fmi2String, fmi2Type, fmi2ValueReference,
+    fmi2CallbackFunctions, fmi2DoStepTYPE as DoStep, fmi2FreeInstanceTYPE as Free, fmi2GetRealTYPE as GetReal,
+    fmi2InstantiateTYPE as Instantiate,
 };
 use ftceso_smc_controller::fmi2_exports as controller;
 use object::{Object, ObjectSymbol};
-
-type Instantiate = unsafe extern "C" fn(
-    fmi2String,
-    fmi2Type,
-    fmi2String,
-    fmi2String,
-    *const fmi2CallbackFunctions,
-    fmi2Boolean,
-    fmi2Boolean,
-) -> fmi2Component;
-type Free = unsafe extern "C" fn(fmi2Component);
-type GetReal = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status;
-type DoStep = unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status;
 
 /// Addresses of a few functions of each crate, used at run time so that they are linked.
 fn addresses() -> [(&'static str, usize, usize); 3] {
