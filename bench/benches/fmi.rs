@@ -27,15 +27,32 @@ use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_mai
 use auv_cmg_plant::model as pm;
 use auv_cmg_plant::physics;
 use fmu_bench::PLANT_BENCH_CMD;
-use fmu_host::capi::{ClosedLoop as CLoop, OK, Pair};
+use fmu_host::closed_loop::{ClosedLoop as CLoop, Side};
 use fmu_host::native::{self, ClosedLoop as NLoop};
+use fmu_host::raw::{OK, RawInstance};
 use fmu_host::wiring::{CASE1_STOP, CTRL_TO_PLANT, H, PLANT_TO_CTRL};
 use fmu_runtime::Model;
 use ftceso_smc_controller::law;
 use ftceso_smc_controller::model as cm;
 
+type Pair = (Side, Side);
+
 fn pair() -> Pair {
-    Pair::load(&fmu_host::paths::fmu_dir()).unwrap_or_else(|e| panic!("{e}"))
+    Side::pair_in(&fmu_host::paths::fmu_dir()).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// An instance of `side` without callbacks, set up (start 0, no stop) and in
+/// Initialization Mode.
+fn entered<'a>(side: &'a Side, name: &str) -> RawInstance<'a> {
+    let slave = side.fmu.instantiate_quiet(name);
+    assert_eq!(slave.setup(None, 0.0, None), OK);
+    assert_eq!(slave.enter_init(), OK);
+    slave
+}
+
+/// The value references of `names` in `side`.
+fn vrs(side: &Side, names: &[&str]) -> Vec<u32> {
+    names.iter().map(|n| side.md.vr(n)).collect()
 }
 
 /// The measurement of the Case 1 closed loop at t = 1 s (native run).
@@ -47,10 +64,9 @@ fn plant_step(c: &mut Criterion, pair: &Pair) {
     let mut g = c.benchmark_group("plant_step");
     g.throughput(Throughput::Elements(1));
 
-    let slave = pair.plant.instantiate("plant");
-    slave.setup_and_enter(None);
-    slave.exit_init();
-    assert_eq!(slave.set_real(&pair.plant.vrs(&CTRL_TO_PLANT), &PLANT_BENCH_CMD), OK);
+    let slave = entered(&pair.0, "plant");
+    assert_eq!(slave.exit_init(), OK);
+    assert_eq!(slave.set_real(&vrs(&pair.0, &CTRL_TO_PLANT), &PLANT_BENCH_CMD), OK);
     let mut i = 0usize;
     g.bench_function("c_abi", |b| {
         b.iter(|| {
@@ -59,8 +75,8 @@ fn plant_step(c: &mut Criterion, pair: &Pair) {
             black_box(s)
         })
     });
-    let mut out = [0.0; 14];
-    assert_eq!(slave.get_real(&pair.plant.vrs(&PLANT_TO_CTRL), &mut out), OK);
+    let mut out = [0.0f64; 14];
+    assert_eq!(slave.get_real_into(&vrs(&pair.0, &PLANT_TO_CTRL), &mut out), OK);
     assert!(out.iter().all(|v| v.is_finite()), "plant state after {i} steps: {out:?}");
     drop(slave);
 
@@ -82,23 +98,22 @@ fn controller_step(c: &mut Criterion, pair: &Pair) {
     let mut g = c.benchmark_group("controller_step");
     g.throughput(Throughput::Elements(1));
 
-    let slave = pair.ctrl.instantiate("controller");
-    slave.setup_and_enter(None);
-    assert_eq!(slave.set_real(&pair.ctrl.vrs(&PLANT_TO_CTRL), &meas), OK);
-    slave.exit_init();
+    let slave = entered(&pair.1, "controller");
+    assert_eq!(slave.set_real(&vrs(&pair.1, &PLANT_TO_CTRL), &meas), OK);
+    assert_eq!(slave.exit_init(), OK);
     let mut i = 0usize;
-    let cmd_vrs = pair.ctrl.vrs(&CTRL_TO_PLANT);
-    let mut cmd = [0.0; 4];
+    let cmd_vrs = vrs(&pair.1, &CTRL_TO_PLANT);
+    let mut cmd = [0.0f64; 4];
     // The step and the read of the command: the FMU computes its outputs at the first read
     // after a step, the native side calls law::outputs.
     g.bench_function("c_abi", |b| {
         b.iter(|| {
-            let s = slave.do_step(i as f64 * H, H) | slave.get_real(&cmd_vrs, &mut cmd);
+            let s = slave.do_step(i as f64 * H, H) | slave.get_real_into(&cmd_vrs, &mut cmd);
             i += 1;
             black_box((s, cmd))
         })
     });
-    assert_eq!(slave.get_real(&cmd_vrs, &mut cmd), OK);
+    assert_eq!(slave.get_real_into(&cmd_vrs, &mut cmd), OK);
     assert!(cmd.iter().all(|v| v.is_finite()));
     drop(slave);
 
@@ -122,14 +137,14 @@ fn controller_step(c: &mut Criterion, pair: &Pair) {
 fn closed_loop(c: &mut Criterion, pair: &Pair) {
     let n = (CASE1_STOP / H).round() as usize;
     // The two loops compute the same thing (checked to the last bit over 1 s first).
-    let a = CLoop::new(pair, CASE1_STOP).run(1000, H);
+    let a = CLoop::case1(&pair.0, &pair.1, CASE1_STOP).run(1000, H);
     let b = NLoop::new().run(1000, H);
     assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "C ABI and native loops differ: {a:?} vs {b:?}");
 
     let mut g = c.benchmark_group("case1_closed_loop_60s");
     g.throughput(Throughput::Elements(n as u64));
     g.sample_size(10);
-    g.bench_function("c_abi", |b| b.iter(|| black_box(CLoop::new(pair, CASE1_STOP).run(n, H))));
+    g.bench_function("c_abi", |b| b.iter(|| black_box(CLoop::case1(&pair.0, &pair.1, CASE1_STOP).run(n, H))));
     g.bench_function("native", |b| b.iter(|| black_box(NLoop::new().run(n, H))));
     g.finish();
 }
@@ -138,9 +153,9 @@ fn breakdown(c: &mut Criterion, pair: &Pair) {
     let mut g = c.benchmark_group("breakdown");
     g.throughput(Throughput::Elements(1));
     // The value exchange of one closed-loop step: 4 calls, 36 values.
-    let mut cl = CLoop::new(pair, CASE1_STOP);
+    let mut cl = CLoop::case1(&pair.0, &pair.1, CASE1_STOP);
     cl.run(1000, H);
-    g.bench_function("exchange_36_values", |b| b.iter(|| cl.exchange()));
+    g.bench_function("exchange_36_values", |b| b.iter(|| cl.exchange().unwrap_or_else(|e| panic!("{e}"))));
     drop(cl);
 
     let plant_values = fmu_runtime::start_values::<auv_cmg_plant::Plant>();
@@ -172,15 +187,14 @@ fn breakdown(c: &mut Criterion, pair: &Pair) {
     g.finish();
 
     // The runtime alone: the do-nothing FMUs (same variables, same runtime, no model).
-    let Ok(null) = Pair::load(&fmu_bench::null_fmu_dir()) else {
+    let Ok(null) = Side::pair_in(&fmu_bench::null_fmu_dir()) else {
         eprintln!("breakdown: no do-nothing FMUs (cargo run --release -p fmu-bench --bin package-null); skipped");
         return;
     };
     let mut g = c.benchmark_group("runtime");
     g.throughput(Throughput::Elements(1));
-    let slave = null.plant.instantiate("null plant");
-    slave.setup_and_enter(None);
-    slave.exit_init();
+    let slave = entered(&null.0, "null plant");
+    assert_eq!(slave.exit_init(), OK);
     let mut i = 0usize;
     g.bench_function("null_plant_do_step", |b| {
         b.iter(|| {
@@ -190,9 +204,8 @@ fn breakdown(c: &mut Criterion, pair: &Pair) {
         })
     });
     drop(slave);
-    let slave = null.ctrl.instantiate("null controller");
-    slave.setup_and_enter(None);
-    slave.exit_init();
+    let slave = entered(&null.1, "null controller");
+    assert_eq!(slave.exit_init(), OK);
     let mut i = 0usize;
     g.bench_function("null_controller_do_step", |b| {
         b.iter(|| {

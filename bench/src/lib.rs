@@ -1,6 +1,6 @@
 //! Benchmark helpers (see `docs/PERFORMANCE.md`, `scripts/bench.sh`). The closed loops
 //! they measure, through the C ABI of the packaged FMUs and natively, are
-//! `fmu_host::capi` and `fmu_host::native`; this crate adds what only the benchmarks use.
+//! `fmu_host::closed_loop` and `fmu_host::native`; this crate adds what only the benchmarks use.
 //!
 //! The benchmarks themselves are in `benches/fmi.rs`; `src/bin/package-null.rs` packages
 //! the do-nothing FMUs of `nullfmu/` for the fmpy comparison.

@@ -8,7 +8,7 @@ use ftceso_smc_controller::variables::{self as v, VARIABLES};
 
 fn suite() -> StateSuite<M> {
     StateSuite {
-        functions: fmu_host::functions_of!(ftceso_smc_controller::fmi2_exports),
+        functions: ftceso_smc_controller::fmi2_exports::FUNCTIONS,
         instance_name: "controller",
         model_identifier: "FtcesoSmcController",
         n_variables: VARIABLES.len(),

@@ -2,15 +2,14 @@
 //! functions (the suite is `fmu_host::fmu_state`).
 
 use auv_cmg_plant::Plant as M;
-use auv_cmg_plant::fmi2_exports::fmi2DoStep;
 use auv_cmg_plant::variables::{self as v, VARIABLES};
-use fmu_host::fmu_state::{ERROR, OK, StateSuite, fmu_state_suite};
-use fmu_runtime::ffi::fmi2True;
+use fmu_host::fmu_state::{StateSuite, fmu_state_suite};
+use fmu_host::raw::{ERROR, OK};
 use fmu_runtime::vars::Causality;
 
 fn suite() -> StateSuite<M> {
     StateSuite {
-        functions: fmu_host::functions_of!(auv_cmg_plant::fmi2_exports),
+        functions: auv_cmg_plant::fmi2_exports::FUNCTIONS,
         instance_name: "plant",
         model_identifier: "AuvCmgPlant",
         n_variables: VARIABLES.len(),
@@ -48,13 +47,10 @@ fn fmu_state_save_restore_and_serialization_hold() {
 #[test]
 fn an_absurd_communication_step_is_refused_at_once() {
     let suite = suite();
-    let fmu = suite.initialized();
-    // SAFETY: a live component. 1e6 s at h_max = 1 ms is 1e9 internal steps: refused.
-    let status = unsafe { fmi2DoStep(fmu.c, 0.0, 1e6, fmi2True) };
-    assert_eq!(status, ERROR);
+    let fmu = suite.fmu();
+    let inst = suite.initialized(&fmu);
+    // 1e6 s at h_max = 1 ms is 1e9 internal steps: refused.
+    assert_eq!(inst.do_step(0.0, 1e6), ERROR);
     // The instance is in the Error state with its time unchanged.
-    let mut t = f64::NAN;
-    // SAFETY: a live component and a local.
-    assert_eq!(unsafe { auv_cmg_plant::fmi2_exports::fmi2GetRealStatus(fmu.c, 2, &mut t) }, OK);
-    assert_eq!(t, 0.0);
+    assert_eq!(inst.last_successful_time(), (OK, 0.0));
 }

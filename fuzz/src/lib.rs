@@ -25,8 +25,8 @@ use std::ffi::{CStr, CString, c_char, c_uint, c_void};
 
 pub use fmu_runtime;
 use fmu_runtime::ffi::{
-    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate, fmi2Integer, fmi2Real,
-    fmi2Status, fmi2StatusKind, fmi2String, fmi2Type, fmi2ValueReference,
+    Functions, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate, fmi2Status, fmi2String,
+    fmi2ValueReference,
 };
 use fmu_runtime::vars::{VarType, Variable};
 
@@ -48,87 +48,16 @@ pub struct Api {
     /// The value reference of the longest internal step (`h_max`, `h_int`), to keep the
     /// cost of one `fmi2DoStep` bounded.
     pub step_limit_vr: u32,
-    pub get_types_platform: extern "C" fn() -> fmi2String,
-    pub get_version: extern "C" fn() -> fmi2String,
-    pub set_debug_logging: unsafe extern "C" fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> fmi2Status,
-    pub instantiate: unsafe extern "C" fn(
-        fmi2String,
-        fmi2Type,
-        fmi2String,
-        fmi2String,
-        *const fmi2CallbackFunctions,
-        fmi2Boolean,
-        fmi2Boolean,
-    ) -> fmi2Component,
-    pub free_instance: unsafe extern "C" fn(fmi2Component),
-    pub setup_experiment:
-        unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status,
-    pub enter_initialization_mode: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    pub exit_initialization_mode: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    pub terminate: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    pub reset: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    pub get_real: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status,
-    pub get_integer:
-        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Integer) -> fmi2Status,
-    pub get_boolean:
-        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Boolean) -> fmi2Status,
-    pub get_string:
-        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2String) -> fmi2Status,
-    pub set_real: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Real) -> fmi2Status,
-    pub set_integer:
-        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer) -> fmi2Status,
-    pub set_boolean:
-        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Boolean) -> fmi2Status,
-    pub set_string:
-        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2String) -> fmi2Status,
-    pub get_fmu_state: unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status,
-    pub set_fmu_state: unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status,
-    pub free_fmu_state: unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status,
-    pub serialized_fmu_state_size: unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status,
-    pub serialize_fmu_state: unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status,
-    pub deserialize_fmu_state:
-        unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status,
-    pub get_directional_derivative: unsafe extern "C" fn(
-        fmi2Component,
-        *const fmi2ValueReference,
-        usize,
-        *const fmi2ValueReference,
-        usize,
-        *const fmi2Real,
-        *mut fmi2Real,
-    ) -> fmi2Status,
-    pub set_real_input_derivatives: unsafe extern "C" fn(
-        fmi2Component,
-        *const fmi2ValueReference,
-        usize,
-        *const fmi2Integer,
-        *const fmi2Real,
-    ) -> fmi2Status,
-    pub get_real_output_derivatives: unsafe extern "C" fn(
-        fmi2Component,
-        *const fmi2ValueReference,
-        usize,
-        *const fmi2Integer,
-        *mut fmi2Real,
-    ) -> fmi2Status,
-    pub do_step: unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status,
-    pub cancel_step: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    pub get_status: unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Status) -> fmi2Status,
-    pub get_real_status: unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Real) -> fmi2Status,
-    pub get_integer_status: unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Integer) -> fmi2Status,
-    pub get_boolean_status: unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status,
-    pub get_string_status: unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2String) -> fmi2Status,
-    pub enter_event_mode: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    pub new_discrete_states: unsafe extern "C" fn(fmi2Component, *mut fmi2EventInfo) -> fmi2Status,
-    pub enter_continuous_time_mode: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    pub completed_integrator_step:
-        unsafe extern "C" fn(fmi2Component, fmi2Boolean, *mut fmi2Boolean, *mut fmi2Boolean) -> fmi2Status,
-    pub set_time: unsafe extern "C" fn(fmi2Component, fmi2Real) -> fmi2Status,
-    pub set_continuous_states: unsafe extern "C" fn(fmi2Component, *const fmi2Real, usize) -> fmi2Status,
-    pub get_derivatives: unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status,
-    pub get_event_indicators: unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status,
-    pub get_continuous_states: unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status,
-    pub get_nominals_of_continuous_states: unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status,
+    /// The FMU's functions: the runtime's one function table, from the model crate's
+    /// `fmi2_exports::FUNCTIONS` (reached through `Deref`: `(api.do_step)(..)`).
+    pub functions: Functions,
+}
+
+impl std::ops::Deref for Api {
+    type Target = Functions;
+    fn deref(&self) -> &Functions {
+        &self.functions
+    }
 }
 
 /// `api!(model_crate, ModelType, "h_max")`: the [`Api`] of a model crate's exports.
@@ -136,57 +65,13 @@ pub struct Api {
 macro_rules! api {
     ($krate:ident, $model:ty, $limit:expr) => {{
         use $crate::fmu_runtime::Model as _;
-        use $krate::fmi2_exports as e;
         let vars = <$model>::variables();
         $crate::Api {
             model_identifier: <$model>::INFO.model_identifier,
             guid: $crate::fmu_runtime::xml::guid::<$model>(),
             vars,
             step_limit_vr: $crate::fmu_runtime::vars::index_of(vars, $limit) as u32,
-            get_types_platform: e::fmi2GetTypesPlatform,
-            get_version: e::fmi2GetVersion,
-            set_debug_logging: e::fmi2SetDebugLogging,
-            instantiate: e::fmi2Instantiate,
-            free_instance: e::fmi2FreeInstance,
-            setup_experiment: e::fmi2SetupExperiment,
-            enter_initialization_mode: e::fmi2EnterInitializationMode,
-            exit_initialization_mode: e::fmi2ExitInitializationMode,
-            terminate: e::fmi2Terminate,
-            reset: e::fmi2Reset,
-            get_real: e::fmi2GetReal,
-            get_integer: e::fmi2GetInteger,
-            get_boolean: e::fmi2GetBoolean,
-            get_string: e::fmi2GetString,
-            set_real: e::fmi2SetReal,
-            set_integer: e::fmi2SetInteger,
-            set_boolean: e::fmi2SetBoolean,
-            set_string: e::fmi2SetString,
-            get_fmu_state: e::fmi2GetFMUstate,
-            set_fmu_state: e::fmi2SetFMUstate,
-            free_fmu_state: e::fmi2FreeFMUstate,
-            serialized_fmu_state_size: e::fmi2SerializedFMUstateSize,
-            serialize_fmu_state: e::fmi2SerializeFMUstate,
-            deserialize_fmu_state: e::fmi2DeSerializeFMUstate,
-            get_directional_derivative: e::fmi2GetDirectionalDerivative,
-            set_real_input_derivatives: e::fmi2SetRealInputDerivatives,
-            get_real_output_derivatives: e::fmi2GetRealOutputDerivatives,
-            do_step: e::fmi2DoStep,
-            cancel_step: e::fmi2CancelStep,
-            get_status: e::fmi2GetStatus,
-            get_real_status: e::fmi2GetRealStatus,
-            get_integer_status: e::fmi2GetIntegerStatus,
-            get_boolean_status: e::fmi2GetBooleanStatus,
-            get_string_status: e::fmi2GetStringStatus,
-            enter_event_mode: e::fmi2EnterEventMode,
-            new_discrete_states: e::fmi2NewDiscreteStates,
-            enter_continuous_time_mode: e::fmi2EnterContinuousTimeMode,
-            completed_integrator_step: e::fmi2CompletedIntegratorStep,
-            set_time: e::fmi2SetTime,
-            set_continuous_states: e::fmi2SetContinuousStates,
-            get_derivatives: e::fmi2GetDerivatives,
-            get_event_indicators: e::fmi2GetEventIndicators,
-            get_continuous_states: e::fmi2GetContinuousStates,
-            get_nominals_of_continuous_states: e::fmi2GetNominalsOfContinuousStates,
+            functions: $krate::fmi2_exports::FUNCTIONS,
         }
     }};
 }

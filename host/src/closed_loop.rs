@@ -1,15 +1,20 @@
-//! The closed loop of the two packaged FMUs through their C ABI (`libloading`, see
-//! [`crate::raw`]), with the Gauss-Seidel master of `python/auvcmg/loop.py`: at each
-//! communication point `t_i = i h` both FMUs step from `t_i` to `t_i + h`, then the
+//! The closed loop of the two packaged FMUs through their C ABI ([`crate::raw`]), the one
+//! C-ABI closed loop of this crate: the Gauss-Seidel master of `python/auvcmg/loop.py`. At
+//! each communication point `t_i = i h` both FMUs step from `t_i` to `t_i + h`, then the
 //! controller reads the plant's `q`, `nu1`, `nu2`, `delta` and the plant reads the
 //! controller's `delta_dot_cmd`; initial values are exchanged in Initialization Mode and
-//! after it. Used by the `closed_loop_c_abi` binary (valgrind) and the concurrency tests.
-
-use fmi::traits::FmiImport;
+//! after it.
+//!
+//! [`ClosedLoop`] is the loop itself, without allocation per step (the benchmarks time it;
+//! a failed call is an `Err` with the FMU's log). [`run_with`] drives it for the tests and
+//! tools: parameters, hooks at every communication point, recording, termination. Used by
+//! the `closed_loop_c_abi` binary (valgrind), `profile-loop`, the benches, and the
+//! concurrency, platform and fault tests.
 
 use crate::md::{ModelDescription, Type};
 use crate::raw::{OK, RawFmu, RawInstance, status_name};
 use crate::sim::time_at;
+use crate::wiring::{CTRL_TO_PLANT, PLANT_TO_CTRL};
 pub use crate::wiring::{controller_to_plant, plant_to_controller};
 
 /// One FMU with its model description.
@@ -19,11 +24,17 @@ pub struct Side {
 }
 
 impl Side {
+    /// Loads a packaged FMU; panics with the reason if it cannot.
     pub fn load(path: &std::path::Path) -> Side {
-        let fmu = RawFmu::load(path);
-        let md = ModelDescription::read(fmu.import.archive_path());
+        Self::try_load(path).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// [`Side::load`], the reason returned.
+    pub fn try_load(path: &std::path::Path) -> Result<Side, String> {
+        let fmu = RawFmu::try_load(path)?;
+        let md = ModelDescription::read(&fmu.dir);
         assert_eq!(md.guid, fmu.guid);
-        Side { fmu, md }
+        Ok(Side { fmu, md })
     }
 
     pub fn plant() -> Side {
@@ -32,6 +43,15 @@ impl Side {
 
     pub fn controller() -> Side {
         Side::load(&crate::paths::controller_fmu())
+    }
+
+    /// `<dir>/AuvCmgPlant.fmu` and `<dir>/FtcesoSmcController.fmu` (the real FMUs, or the
+    /// benchmarks' do-nothing FMUs of the same interface).
+    pub fn pair_in(dir: &std::path::Path) -> Result<(Side, Side), String> {
+        Ok((
+            Side::try_load(&dir.join(format!("{}.fmu", crate::paths::PLANT_ID)))?,
+            Side::try_load(&dir.join(format!("{}.fmu", crate::paths::CONTROLLER_ID)))?,
+        ))
     }
 }
 
@@ -69,8 +89,10 @@ impl LoopResult {
     }
 }
 
-fn ok(st: u32, what: &str, inst: &RawInstance<'_>) -> Result<(), String> {
-    if st == OK { Ok(()) } else { Err(format!("{what} returned {}; log: {:#?}", status_name(st), inst.take_log())) }
+/// `Ok` for fmi2OK, else the call (`what`, formatted only then), the status and the log.
+#[inline]
+fn ok(st: u32, what: impl FnOnce() -> String, inst: &RawInstance<'_>) -> Result<(), String> {
+    if st == OK { Ok(()) } else { Err(format!("{} returned {}; log: {:#?}", what(), status_name(st), inst.take_log())) }
 }
 
 /// Where a [`run_with`] hook is called.
@@ -119,14 +141,144 @@ pub fn set_by_name(side: &Side, inst: &RawInstance<'_>, name: &str, value: f64) 
         Type::Boolean => inst.set_boolean(&[var.vr], &[i32::from(value != 0.0)]),
         other => return Err(format!("{name} is a {other:?}, not a Real or Boolean")),
     };
-    ok(st, &format!("fmi2Set{:?}({name} = {value})", var.ty), inst)
+    ok(st, || format!("fmi2Set{:?}({name} = {value})", var.ty), inst)
 }
 
 fn get_by_name(side: &Side, inst: &RawInstance<'_>, names: &[String]) -> Result<Vec<f64>, String> {
     let vrs: Vec<u32> = names.iter().map(|n| side.md.vr(n)).collect();
     let (st, v) = inst.get_real(&vrs);
-    ok(st, "fmi2GetReal", inst)?;
+    ok(st, || "fmi2GetReal".into(), inst)?;
     Ok(v)
+}
+
+/// The two live instances of a closed loop, the value references of the wiring and the
+/// last exchanged values.
+pub struct ClosedLoop<'a> {
+    pub plant: RawInstance<'a>,
+    pub controller: RawInstance<'a>,
+    pub plant_side: &'a Side,
+    pub controller_side: &'a Side,
+    p_out: [u32; 14],
+    c_in: [u32; 14],
+    c_out: [u32; 4],
+    p_in: [u32; 4],
+    meas: [f64; 14],
+    cmd: [f64; 4],
+}
+
+impl<'a> ClosedLoop<'a> {
+    /// Instantiates both FMUs as `<tag>.plant` and `<tag>.controller`: with the recording
+    /// logger (logging off), or with no callbacks at all when `quiet` (what the benchmarks
+    /// measure).
+    pub fn instantiate(plant: &'a Side, controller: &'a Side, tag: &str, quiet: bool) -> Self {
+        let inst = |side: &'a Side, what: &str| {
+            let name = format!("{tag}.{what}");
+            if quiet { side.fmu.instantiate_quiet(&name) } else { side.fmu.instantiate(&name, false) }
+        };
+        ClosedLoop {
+            plant: inst(plant, "plant"),
+            controller: inst(controller, "controller"),
+            plant_side: plant,
+            controller_side: controller,
+            p_out: PLANT_TO_CTRL.map(|n| plant.md.vr(n)),
+            c_in: PLANT_TO_CTRL.map(|n| controller.md.vr(n)),
+            c_out: CTRL_TO_PLANT.map(|n| controller.md.vr(n)),
+            p_in: CTRL_TO_PLANT.map(|n| plant.md.vr(n)),
+            meas: [0.0; 14],
+            cmd: [0.0; 4],
+        }
+    }
+
+    /// The Case 1 loop of both FMUs' start values, set up to stop at `stop` and
+    /// initialized, without callbacks; panics on any failure (for the benchmarks).
+    pub fn case1(plant: &'a Side, controller: &'a Side, stop: f64) -> Self {
+        let mut cl = Self::instantiate(plant, controller, "case1", true);
+        cl.setup(stop, &[], &[]).and_then(|()| cl.initialize()).unwrap_or_else(|e| panic!("{e}"));
+        cl
+    }
+
+    /// `fmi2SetupExperiment` (start 0, `stop`) of both, then the parameters `(vr, value)`.
+    pub fn setup(
+        &self,
+        stop: f64,
+        plant_params: &[(u32, f64)],
+        controller_params: &[(u32, f64)],
+    ) -> Result<(), String> {
+        for (inst, params, what) in
+            [(&self.plant, plant_params, "plant"), (&self.controller, controller_params, "controller")]
+        {
+            ok(inst.setup(None, 0.0, Some(stop)), || format!("{what} fmi2SetupExperiment"), inst)?;
+            for &(vr, v) in params {
+                ok(inst.set_real(&[vr], &[v]), || format!("{what} fmi2SetReal(vr {vr} = {v})"), inst)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Enters Initialization Mode, exchanges, exits it and exchanges again.
+    pub fn initialize(&mut self) -> Result<(), String> {
+        for (inst, what) in [(&self.plant, "plant"), (&self.controller, "controller")] {
+            ok(inst.enter_init(), || format!("{what} fmi2EnterInitializationMode"), inst)?;
+        }
+        self.exchange_at(None)?;
+        ok(self.plant.exit_init(), || "plant fmi2ExitInitializationMode".into(), &self.plant)?;
+        ok(self.controller.exit_init(), || "controller fmi2ExitInitializationMode".into(), &self.controller)?;
+        self.exchange_at(Some(f64::NAN))
+    }
+
+    /// The value exchange: 36 values through 4 calls.
+    #[inline]
+    pub fn exchange(&mut self) -> Result<(), String> {
+        self.exchange_at(Some(f64::NAN))
+    }
+
+    /// The exchange; `when` names it in an error (`None`: in Initialization Mode, NaN: after
+    /// initialization, else after the step from that time).
+    #[inline]
+    fn exchange_at(&mut self, when: Option<f64>) -> Result<(), String> {
+        let at = || match when {
+            None => "in Initialization Mode".to_string(),
+            Some(t) if t.is_nan() => "after initialization".to_string(),
+            Some(t) => format!("after the step from {t}"),
+        };
+        let (p, c) = (&self.plant, &self.controller);
+        ok(p.get_real_into(&self.p_out, &mut self.meas), || format!("plant fmi2GetReal {}", at()), p)?;
+        ok(c.set_real(&self.c_in, &self.meas), || format!("controller fmi2SetReal {}", at()), c)?;
+        ok(c.get_real_into(&self.c_out, &mut self.cmd), || format!("controller fmi2GetReal {}", at()), c)?;
+        ok(p.set_real(&self.p_in, &self.cmd), || format!("plant fmi2SetReal {}", at()), p)
+    }
+
+    /// Communication step `i` (from `t_i = i h` to `t_i + h`): step both, plant first, then
+    /// exchange.
+    #[inline]
+    pub fn step(&mut self, i: usize, h: f64) -> Result<(), String> {
+        let t = time_at(0.0, h, i);
+        ok(self.plant.do_step(t, h), || format!("plant fmi2DoStep({t})"), &self.plant)?;
+        ok(self.controller.do_step(t, h), || format!("controller fmi2DoStep({t})"), &self.controller)?;
+        self.exchange_at(Some(t))
+    }
+
+    /// Runs steps `0..n` and returns the last measurement; panics on a failed call.
+    pub fn run(&mut self, n: usize, h: f64) -> [f64; 14] {
+        for i in 0..n {
+            self.step(i, h).unwrap_or_else(|e| panic!("{e}"));
+        }
+        self.meas
+    }
+
+    /// The plant outputs the controller read last (`q`, `nu1`, `nu2`, `delta`).
+    pub fn measurement(&self) -> [f64; 14] {
+        self.meas
+    }
+
+    /// `fmi2Terminate` and `fmi2FreeInstance` of both.
+    pub fn terminate(self) -> Result<(), String> {
+        ok(self.plant.terminate(), || "plant fmi2Terminate".into(), &self.plant)?;
+        ok(self.controller.terminate(), || "controller fmi2Terminate".into(), &self.controller)?;
+        self.plant.free();
+        self.controller.free();
+        Ok(())
+    }
 }
 
 /// Runs one closed loop on fresh instances named `<tag>.plant` and `<tag>.controller`.
@@ -144,78 +296,45 @@ pub fn run_with(
     tag: &str,
     hook: &mut dyn FnMut(&Hook<'_, '_>) -> Result<(), String>,
 ) -> Result<LoopResult, String> {
-    let p = plant.fmu.instantiate(&format!("{tag}.plant"), false);
-    let c = controller.fmu.instantiate(&format!("{tag}.controller"), false);
-    let names_pc = plant_to_controller();
-    let names_cp = controller_to_plant();
-    let p_out: Vec<u32> = names_pc.iter().map(|n| plant.md.vr(n)).collect();
-    let c_in: Vec<u32> = names_pc.iter().map(|n| controller.md.vr(n)).collect();
-    let c_out: Vec<u32> = names_cp.iter().map(|n| controller.md.vr(n)).collect();
-    let p_in: Vec<u32> = names_cp.iter().map(|n| plant.md.vr(n)).collect();
+    let mut cl = ClosedLoop::instantiate(plant, controller, tag, false);
     let p_rec = plant.md.real_outputs();
     let c_rec = controller.md.real_outputs();
     let c_brec = controller.md.boolean_outputs();
-    let stop = time_at(0.0, spec.h, spec.steps);
-
-    for (inst, params, what) in [(&p, &spec.plant_params, "plant"), (&c, &spec.controller_params, "controller")] {
-        ok(inst.setup(None, 0.0, Some(stop)), &format!("{what} fmi2SetupExperiment"), inst)?;
-        for &(vr, v) in params.iter() {
-            ok(inst.set_real(&[vr], &[v]), &format!("{what} fmi2SetReal(vr {vr} = {v})"), inst)?;
-        }
-    }
-    let call = |at: At, hook: &mut dyn FnMut(&Hook<'_, '_>) -> Result<(), String>| {
-        hook(&Hook { at, plant: &p, controller: &c, plant_side: plant, controller_side: controller })
+    cl.setup(time_at(0.0, spec.h, spec.steps), &spec.plant_params, &spec.controller_params)?;
+    let call = |at: At, cl: &ClosedLoop<'_>, hook: &mut dyn FnMut(&Hook<'_, '_>) -> Result<(), String>| {
+        hook(&Hook { at, plant: &cl.plant, controller: &cl.controller, plant_side: plant, controller_side: controller })
     };
-    call(At::Setup, hook)?;
-    for (inst, what) in [(&p, "plant"), (&c, "controller")] {
-        ok(inst.enter_init(), &format!("{what} fmi2EnterInitializationMode"), inst)?;
-    }
-    let exchange = |when: &str| -> Result<(), String> {
-        let (st, y) = p.get_real(&p_out);
-        ok(st, &format!("plant fmi2GetReal {when}"), &p)?;
-        ok(c.set_real(&c_in, &y), &format!("controller fmi2SetReal {when}"), &c)?;
-        let (st, u) = c.get_real(&c_out);
-        ok(st, &format!("controller fmi2GetReal {when}"), &c)?;
-        ok(p.set_real(&p_in, &u), &format!("plant fmi2SetReal {when}"), &p)
-    };
-    exchange("in Initialization Mode")?;
-    ok(p.exit_init(), "plant fmi2ExitInitializationMode", &p)?;
-    ok(c.exit_init(), "controller fmi2ExitInitializationMode", &c)?;
-    exchange("after initialization")?;
+    call(At::Setup, &cl, hook)?;
+    cl.initialize()?;
 
     let mut result = LoopResult { times: Vec::new(), rows: Vec::new() };
-    let record = |t: f64, result: &mut LoopResult| -> Result<(), String> {
+    let record = |t: f64, cl: &ClosedLoop<'_>, result: &mut LoopResult| -> Result<(), String> {
+        let (p, c) = (&cl.plant, &cl.controller);
         let (s1, a) = p.get_real(&p_rec);
-        ok(s1, "plant fmi2GetReal (record)", &p)?;
+        ok(s1, || "plant fmi2GetReal (record)".into(), p)?;
         let (s2, b) = c.get_real(&c_rec);
-        ok(s2, "controller fmi2GetReal (record)", &c)?;
+        ok(s2, || "controller fmi2GetReal (record)".into(), c)?;
         let (s3, bools) = c.get_boolean(&c_brec);
-        ok(s3, "controller fmi2GetBoolean (record)", &c)?;
+        ok(s3, || "controller fmi2GetBoolean (record)".into(), c)?;
         let mut row: Vec<u64> = a.iter().chain(&b).map(|x| x.to_bits()).collect();
         row.extend(bools.iter().map(|&x| u64::from(x != 0)));
         result.times.push(t.to_bits());
         result.rows.push(row);
         Ok(())
     };
-    call(At::Point(0), hook)?;
-    record(0.0, &mut result)?;
+    call(At::Point(0), &cl, hook)?;
+    record(0.0, &cl, &mut result)?;
     let every = spec.record_every.max(1);
     for i in 0..spec.steps {
-        let t = time_at(0.0, spec.h, i);
         if i > 0 {
-            call(At::Point(i), hook)?;
+            call(At::Point(i), &cl, hook)?;
         }
-        ok(p.do_step(t, spec.h), &format!("plant fmi2DoStep({t})"), &p)?;
-        ok(c.do_step(t, spec.h), &format!("controller fmi2DoStep({t})"), &c)?;
-        exchange(&format!("after the step from {t}"))?;
+        cl.step(i, spec.h)?;
         if (i + 1) % every == 0 || i + 1 == spec.steps {
-            record(time_at(0.0, spec.h, i + 1), &mut result)?;
+            record(time_at(0.0, spec.h, i + 1), &cl, &mut result)?;
         }
     }
-    call(At::Point(spec.steps), hook)?;
-    ok(p.terminate(), "plant fmi2Terminate", &p)?;
-    ok(c.terminate(), "controller fmi2Terminate", &c)?;
-    p.free();
-    c.free();
+    call(At::Point(spec.steps), &cl, hook)?;
+    cl.terminate()?;
     Ok(result)
 }

@@ -5,26 +5,29 @@
 //! - [`paths`]: where the packaged FMUs are;
 //! - [`wiring`]: which outputs of one FMU feed which inputs of the other, the step and
 //!   length of the paper's Case 1;
-//! - [`table`]: the `fmi2*` function table, built once with the runtime's `fmi2*TYPE`
-//!   types, from a loaded library or from a model crate's `fmi2_exports`
-//!   ([`functions_of!`]);
-//! - [`capi`]: a packaged `.fmu` unzipped and its shared library opened with `libloading`,
-//!   its [`table::Functions`] resolved, and the Case 1 closed loop through them
-//!   ([`capi::ClosedLoop`]);
+//! - [`table`]: the runtime's `fmi2*` function table ([`fmu_runtime::ffi::Functions`], all
+//!   44 functions under the standard's types) resolved from a loaded library;
+//! - [`raw`]: the C ABI of one FMU: a packaged `.fmu` unzipped and its library opened
+//!   ([`raw::RawFmu::load`]) or a model crate linked into the process
+//!   ([`raw::RawFmu::linked`]), one component per [`raw::RawInstance`], every call
+//!   returning its plain `fmi2Status`, NULL pointers and Model Exchange calls included;
+//! - [`closed_loop`]: the one C-ABI closed loop of both FMUs ([`closed_loop::ClosedLoop`],
+//!   the master of `python/auvcmg/loop.py`, timed by the benches) and [`closed_loop::run_with`]
+//!   with parameters, hooks and recording, for the memory, concurrency, platform and fault
+//!   checks;
 //! - [`native`]: the same model code called directly (`physics::advance`, `law::advance`,
 //!   `law::outputs`), without FMI, and the same closed loop ([`native::ClosedLoop`]);
 //! - [`sim`]: import through the `fmi` crate, value references by name, and a fixed-step
-//!   co-simulation loop;
-//! - [`raw`]: the C ABI through `libloading`, for the calls the `fmi` crate cannot make;
+//!   co-simulation loop (a second, independent import for the lifecycle tests);
 //! - [`recording`]: a recording `fmi2CallbackLogger` (C, see `src/c/`) and a capture of the
 //!   `fmi` crate's own logger;
 //! - [`md`]: the variables of a model description with every attribute (min, max, ...),
 //!   for tests that loop over them;
-//! - [`closed_loop`]: the closed loop of both FMUs through the raw C ABI (the master of
-//!   `python/auvcmg/loop.py`) with hooks and recording, for the memory, concurrency and
-//!   fault checks;
 //! - [`fmu_state`]: the FMU-state suite of a model (save/restore, serialization, refused
 //!   arguments), one generic function the model crates' tests call.
+//!
+//! `unsafe` is in [`table`], [`raw`] and [`recording`] only: everything else calls the FMUs
+//! through [`raw::RawInstance`]'s safe methods.
 //!
 //! Binaries: `closed_loop_c_abi` (the C-ABI loop under valgrind, `scripts/valgrind.sh`),
 //! `cross_master` (an independent master on the `fmi` crate, `scripts/cross_check.py`),
@@ -33,7 +36,6 @@
 //! and docs/GAINS.md: closed-loop runs, metrics, momentum budget, workspace, J0 and
 //! chattering scans).
 
-pub mod capi;
 pub mod closed_loop;
 pub mod fmu_state;
 pub mod md;

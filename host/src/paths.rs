@@ -39,11 +39,6 @@ pub fn fmu_dir() -> PathBuf {
     target_dir().join("fmu")
 }
 
-/// Where [`crate::capi`] unzips packaged FMUs for loading.
-pub fn unpack_dir() -> PathBuf {
-    target_dir().join("bench").join("unpacked")
-}
-
 /// The path where packaging writes `<model_identifier>.fmu` (whether or not it exists).
 pub fn fmu_path(model_identifier: &str) -> PathBuf {
     fmu_dir().join(format!("{model_identifier}.fmu"))

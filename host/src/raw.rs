@@ -1,28 +1,41 @@
-//! Raw access to an FMU's C ABI, for what the `fmi` crate cannot express (NULL pointers,
-//! wrong GUIDs, Model Exchange calls, calls on freed or NULL components, ...).
+//! The C ABI of a packaged FMU, for every master of this crate that calls it directly (the
+//! closed loop, the benches, and the tests of what the `fmi` crate cannot express: NULL
+//! pointers, wrong GUIDs, Model Exchange calls, calls on freed or NULL components, ...).
 //!
-//! [`RawFmu::load`] unzips the archive (through `fmi::import`, which also parses the model
-//! description), opens `binaries/linux64/<id>.so` with `libloading` and resolves every
-//! `fmi2*` symbol (the bindgen `Fmi2Binding` of `fmi-sys`). [`RawInstance`] wraps one
-//! component with the recording logger of [`crate::recording`] and returns the plain
-//! `fmi2Status` of every call.
+//! [`RawFmu::load`] unzips the archive into a temporary directory, reads its model
+//! description ([`crate::md`]), opens `binaries/<platform>/<id>.<ext>` with `libloading` and
+//! resolves all 44 `fmi2*` functions into the runtime's [`Functions`]
+//! ([`crate::table::resolve`]); [`RawFmu::linked`] takes the `FUNCTIONS` of a model crate
+//! linked into the process instead. [`RawInstance`] wraps one component, with the
+//! recording logger of [`crate::recording`] or none, and returns the plain `fmi2Status`
+//! of every call. With [`crate::table`] and [`crate::recording`] this is the only module
+//! of the crate with `unsafe`.
+
+#![allow(unsafe_code)]
 
 use std::ffi::{CStr, CString, c_void};
 use std::path::{Path, PathBuf};
 
-use fmi::fmi2::binding as sys;
-use fmi::fmi2::import::Fmi2Import;
-use fmi::traits::FmiImport;
+pub use fmu_runtime::ffi::{
+    Functions, fmi2Boolean, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate, fmi2Status, fmi2String,
+    fmi2Type,
+};
 
+use crate::md::ModelDescription;
 use crate::recording::{LogRecord, LogSink, callbacks};
+use crate::table::no_callbacks;
 
-pub use sys::fmi2Component;
-
-pub const OK: u32 = sys::fmi2Status_fmi2OK;
-pub const WARNING: u32 = sys::fmi2Status_fmi2Warning;
-pub const DISCARD: u32 = sys::fmi2Status_fmi2Discard;
-pub const ERROR: u32 = sys::fmi2Status_fmi2Error;
-pub const FATAL: u32 = sys::fmi2Status_fmi2Fatal;
+pub const OK: fmi2Status = 0;
+pub const WARNING: fmi2Status = 1;
+pub const DISCARD: fmi2Status = 2;
+pub const ERROR: fmi2Status = 3;
+pub const FATAL: fmi2Status = 4;
+/// `fmi2ModelExchange`.
+pub const MODEL_EXCHANGE: fmi2Type = 0;
+/// `fmi2CoSimulation`.
+pub const CO_SIMULATION: fmi2Type = 1;
+/// `fmi2LastSuccessfulTime`, the `fmi2StatusKind` of `fmi2GetRealStatus`.
+pub const LAST_SUCCESSFUL_TIME: u32 = 2;
 
 /// The name of an `fmi2Status`, for assertion messages.
 pub fn status_name(s: u32) -> &'static str {
@@ -37,40 +50,89 @@ pub fn status_name(s: u32) -> &'static str {
     }
 }
 
-/// An unzipped FMU with its library loaded.
+/// The `binaries/` folder and library extension of this platform (FMI 2.0 names).
+fn platform() -> (&'static str, &'static str) {
+    match (std::env::consts::OS, std::env::consts::ARCH) {
+        ("macos", _) => ("darwin64", "dylib"),
+        ("windows", "x86") => ("win32", "dll"),
+        ("windows", _) => ("win64", "dll"),
+        _ => ("linux64", "so"),
+    }
+}
+
+/// An FMU with its library loaded: unzipped from a `.fmu` ([`RawFmu::load`]) or a model
+/// crate linked into this process ([`RawFmu::linked`]).
 pub struct RawFmu {
-    pub api: sys::Fmi2Binding,
+    /// The `fmi2*` functions, resolved once.
+    pub api: Functions,
     pub guid: String,
     pub model_identifier: String,
-    /// `file:` URI of `resources/` in the unzipped FMU.
+    /// `file:` URI of `resources/` in the unzipped FMU (empty for a linked model).
     pub resource_uri: String,
     pub library_path: PathBuf,
-    /// Keeps the unzipped directory alive.
-    pub import: Fmi2Import,
+    /// The unzipped FMU (empty for a linked model).
+    pub dir: PathBuf,
+    // Declared in this order so that the library is closed before its directory is removed.
+    _library: Option<libloading::Library>,
+    _unzipped: Option<tempfile::TempDir>,
 }
 
 impl RawFmu {
-    /// Unzips `fmu` and loads its Linux 64-bit library.
+    /// Unzips `fmu` and loads this platform's library; panics with the reason if it cannot.
     pub fn load(fmu: &Path) -> RawFmu {
-        let import: Fmi2Import =
-            fmi::import::from_path(fmu).unwrap_or_else(|e| panic!("cannot import {}: {e}", fmu.display()));
-        let md = import.model_description();
-        let model_identifier = md
-            .co_simulation
-            .as_ref()
-            .map(|cs| cs.model_identifier.clone())
-            .unwrap_or_else(|| panic!("{} declares no CoSimulation", fmu.display()));
-        let guid = md.guid.clone();
-        let rel = import.shared_lib_path(&model_identifier).expect("platform folder");
-        let library_path = import.archive_path().join(rel);
+        Self::try_load(fmu).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// [`RawFmu::load`], the reason returned.
+    pub fn try_load(fmu: &Path) -> Result<RawFmu, String> {
+        let file = std::fs::File::open(fmu).map_err(|e| {
+            format!("{}: {e} (package the FMUs first: cargo run --release -p packaging)", fmu.display())
+        })?;
+        let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{}: {e}", fmu.display()))?;
+        let stem = fmu.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        let unzipped = tempfile::Builder::new()
+            .prefix(&format!("{stem}-"))
+            .tempdir()
+            .map_err(|e| format!("temporary directory for {}: {e}", fmu.display()))?;
+        let dir = unzipped.path().to_path_buf();
+        zip.extract(&dir).map_err(|e| format!("unzip {}: {e}", fmu.display()))?;
+        let md = ModelDescription::read(&dir);
+        let model_identifier = md.model_identifier.clone();
+        let (plat, ext) = platform();
+        let library_path = dir.join("binaries").join(plat).join(format!("{model_identifier}.{ext}"));
         // SAFETY: loading the FMU's own library runs no initialisation code of ours; it is
         // the library under test.
         let library = unsafe { libloading::Library::new(&library_path) }
-            .unwrap_or_else(|e| panic!("cannot load {}: {e}", library_path.display()));
-        // SAFETY: the binding resolves the fmi2* symbols with their standard signatures.
-        let api = unsafe { sys::Fmi2Binding::from_library(library) }.expect("binding");
-        let resource_uri = import.canonical_resource_path_string();
-        RawFmu { api, guid, model_identifier, resource_uri, library_path, import }
+            .map_err(|e| format!("cannot load {}: {e}", library_path.display()))?;
+        let api = crate::table::resolve(&library)?;
+        let resource_uri = url::Url::from_file_path(dir.join("resources"))
+            .map_err(|()| format!("{}: no file URI", dir.display()))?
+            .to_string();
+        Ok(RawFmu {
+            api,
+            guid: md.guid,
+            model_identifier,
+            resource_uri,
+            library_path,
+            dir,
+            _library: Some(library),
+            _unzipped: Some(unzipped),
+        })
+    }
+
+    /// A model crate linked into this process, e.g.
+    /// `RawFmu::linked(auv_cmg_plant::fmi2_exports::FUNCTIONS, guid, "AuvCmgPlant")`.
+    pub fn linked(api: Functions, guid: String, model_identifier: &str) -> RawFmu {
+        RawFmu {
+            api,
+            guid,
+            model_identifier: model_identifier.to_string(),
+            resource_uri: String::new(),
+            library_path: PathBuf::new(),
+            dir: PathBuf::new(),
+            _library: None,
+            _unzipped: None,
+        }
     }
 
     /// Calls `fmi2Instantiate` with every argument given explicitly. The callbacks struct
@@ -78,14 +140,13 @@ impl RawFmu {
     /// the pointer instead of copying the callbacks (fmi-standard#1923) would crash later.
     pub fn instantiate_with(&self, args: &InstantiateArgs<'_>) -> fmi2Component {
         let mut functions = args.callbacks;
-        let p_functions: *const sys::fmi2CallbackFunctions =
-            if args.null_callbacks { std::ptr::null() } else { &functions };
+        let p_functions: *const fmi2CallbackFunctions = if args.null_callbacks { std::ptr::null() } else { &functions };
         let name = args.name.map_or(std::ptr::null(), CStr::as_ptr);
         let guid = args.guid.map_or(std::ptr::null(), CStr::as_ptr);
         let res = args.resource_location.map_or(std::ptr::null(), CStr::as_ptr);
         // SAFETY: every pointer is NULL or valid for the duration of the call.
         let c = unsafe {
-            self.api.fmi2Instantiate(name, args.fmu_type, guid, res, p_functions, args.visible, args.logging_on)
+            (self.api.instantiate)(name, args.fmu_type, guid, res, p_functions, args.visible, args.logging_on)
         };
         // SAFETY: `functions` is a plain local; zeroing it is always valid for this POD.
         unsafe { std::ptr::write_volatile(&mut functions, std::mem::zeroed()) };
@@ -96,15 +157,31 @@ impl RawFmu {
     /// and resource URI; panics if that fails.
     pub fn instantiate(&self, name: &str, logging_on: bool) -> RawInstance<'_> {
         let sink = LogSink::new();
+        self.instantiate_checked(name, logging_on, callbacks(&sink), sink)
+    }
+
+    /// Instantiates a Co-Simulation component without any callback (the runtime's
+    /// `NullLogger` path, what the benchmarks measure); panics if that fails.
+    pub fn instantiate_quiet(&self, name: &str) -> RawInstance<'_> {
+        self.instantiate_checked(name, false, no_callbacks(), LogSink::new())
+    }
+
+    fn instantiate_checked(
+        &self,
+        name: &str,
+        logging_on: bool,
+        callbacks: fmi2CallbackFunctions,
+        sink: LogSink,
+    ) -> RawInstance<'_> {
         let cname = CString::new(name).expect("name");
         let guid = CString::new(self.guid.clone()).expect("guid");
         let res = CString::new(self.resource_uri.clone()).expect("uri");
         let args = InstantiateArgs {
             name: Some(&cname),
             guid: Some(&guid),
-            resource_location: Some(&res),
+            resource_location: (!self.resource_uri.is_empty()).then_some(res.as_c_str()),
             logging_on: i32::from(logging_on),
-            ..InstantiateArgs::new(callbacks(&sink))
+            ..InstantiateArgs::new(callbacks)
         };
         let c = self.instantiate_with(&args);
         assert!(!c.is_null(), "fmi2Instantiate(\"{name}\") returned NULL; log: {:#?}", sink.records());
@@ -116,22 +193,22 @@ impl RawFmu {
 #[derive(Clone, Copy)]
 pub struct InstantiateArgs<'a> {
     pub name: Option<&'a CStr>,
-    pub fmu_type: sys::fmi2Type,
+    pub fmu_type: fmi2Type,
     pub guid: Option<&'a CStr>,
     pub resource_location: Option<&'a CStr>,
-    pub callbacks: sys::fmi2CallbackFunctions,
+    pub callbacks: fmi2CallbackFunctions,
     /// Pass NULL instead of a pointer to `callbacks`.
     pub null_callbacks: bool,
-    pub visible: sys::fmi2Boolean,
-    pub logging_on: sys::fmi2Boolean,
+    pub visible: fmi2Boolean,
+    pub logging_on: fmi2Boolean,
 }
 
 impl<'a> InstantiateArgs<'a> {
     /// Co-Simulation, all strings NULL, not visible, logging off.
-    pub fn new(callbacks: sys::fmi2CallbackFunctions) -> Self {
+    pub fn new(callbacks: fmi2CallbackFunctions) -> Self {
         InstantiateArgs {
             name: None,
-            fmu_type: sys::fmi2Type_fmi2CoSimulation,
+            fmu_type: CO_SIMULATION,
             guid: None,
             resource_location: None,
             callbacks,
@@ -160,7 +237,7 @@ impl<'a> RawInstance<'a> {
 }
 
 impl RawInstance<'_> {
-    fn api(&self) -> &sys::Fmi2Binding {
+    fn api(&self) -> &Functions {
         &self.fmu.api
     }
 
@@ -172,7 +249,7 @@ impl RawInstance<'_> {
     pub fn setup(&self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> u32 {
         // SAFETY: `c` is a live component of this library.
         unsafe {
-            self.api().fmi2SetupExperiment(
+            (self.api().setup_experiment)(
                 self.c,
                 i32::from(tolerance.is_some()),
                 tolerance.unwrap_or(0.0),
@@ -185,12 +262,12 @@ impl RawInstance<'_> {
 
     pub fn enter_init(&self) -> u32 {
         // SAFETY: `c` is a live component of this library.
-        unsafe { self.api().fmi2EnterInitializationMode(self.c) }
+        unsafe { (self.api().enter_initialization_mode)(self.c) }
     }
 
     pub fn exit_init(&self) -> u32 {
         // SAFETY: `c` is a live component of this library.
-        unsafe { self.api().fmi2ExitInitializationMode(self.c) }
+        unsafe { (self.api().exit_initialization_mode)(self.c) }
     }
 
     /// setupExperiment(start 0, no stop), enter and exit Initialization Mode; panics unless
@@ -201,85 +278,155 @@ impl RawInstance<'_> {
         assert_eq!(self.exit_init(), OK, "{:#?}", self.sink.records());
     }
 
+    #[inline]
     pub fn do_step(&self, t: f64, h: f64) -> u32 {
         // SAFETY: `c` is a live component of this library.
-        unsafe { self.api().fmi2DoStep(self.c, t, h, 1) }
+        unsafe { (self.api().do_step)(self.c, t, h, 1) }
     }
 
     pub fn terminate(&self) -> u32 {
         // SAFETY: `c` is a live component of this library.
-        unsafe { self.api().fmi2Terminate(self.c) }
+        unsafe { (self.api().terminate)(self.c) }
     }
 
     pub fn reset(&self) -> u32 {
         // SAFETY: `c` is a live component of this library.
-        unsafe { self.api().fmi2Reset(self.c) }
+        unsafe { (self.api().reset)(self.c) }
     }
 
     pub fn set_debug_logging(&self, on: bool, categories: &[&str]) -> u32 {
         let owned: Vec<CString> = categories.iter().map(|c| CString::new(*c).expect("category")).collect();
         let ptrs: Vec<*const std::ffi::c_char> = owned.iter().map(|c| c.as_ptr()).collect();
         // SAFETY: `c` is live; `ptrs` holds `len` valid strings.
-        unsafe { self.api().fmi2SetDebugLogging(self.c, i32::from(on), ptrs.len(), ptrs.as_ptr()) }
+        unsafe { (self.api().set_debug_logging)(self.c, i32::from(on), ptrs.len(), ptrs.as_ptr()) }
     }
 
     pub fn get_real(&self, vrs: &[u32]) -> (u32, Vec<f64>) {
         let mut v = vec![f64::NAN; vrs.len()];
         // SAFETY: `c` is live; both arrays have `vrs.len()` elements.
-        let s = unsafe { self.api().fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        let s = unsafe { (self.api().get_real)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
         (s, v)
     }
 
+    /// `fmi2GetReal` into `out` (no allocation, for timed loops).
+    #[inline]
+    pub fn get_real_into(&self, vrs: &[u32], out: &mut [f64]) -> u32 {
+        assert_eq!(vrs.len(), out.len());
+        // SAFETY: `c` is live; both arrays have `vrs.len()` elements.
+        unsafe { (self.api().get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }
+    }
+
+    #[inline]
     pub fn set_real(&self, vrs: &[u32], values: &[f64]) -> u32 {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: `c` is live; both arrays have `vrs.len()` elements.
-        unsafe { self.api().fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
+        unsafe { (self.api().set_real)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
     }
 
     pub fn get_integer(&self, vrs: &[u32]) -> (u32, Vec<i32>) {
         let mut v = vec![i32::MIN; vrs.len()];
         // SAFETY: `c` is live; both arrays have `vrs.len()` elements.
-        let s = unsafe { self.api().fmi2GetInteger(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        let s = unsafe { (self.api().get_integer)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
         (s, v)
     }
 
     pub fn set_integer(&self, vrs: &[u32], values: &[i32]) -> u32 {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: `c` is live; both arrays have `vrs.len()` elements.
-        unsafe { self.api().fmi2SetInteger(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
+        unsafe { (self.api().set_integer)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
     }
 
     pub fn get_boolean(&self, vrs: &[u32]) -> (u32, Vec<i32>) {
         let mut v = vec![-7; vrs.len()];
         // SAFETY: `c` is live; both arrays have `vrs.len()` elements.
-        let s = unsafe { self.api().fmi2GetBoolean(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        let s = unsafe { (self.api().get_boolean)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
         (s, v)
     }
 
     pub fn set_boolean(&self, vrs: &[u32], values: &[i32]) -> u32 {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: `c` is live; both arrays have `vrs.len()` elements.
-        unsafe { self.api().fmi2SetBoolean(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
+        unsafe { (self.api().set_boolean)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
     }
 
     pub fn get_string(&self, vrs: &[u32]) -> u32 {
-        let mut v: Vec<sys::fmi2String> = vec![std::ptr::null(); vrs.len()];
+        let mut v: Vec<fmi2String> = vec![std::ptr::null(); vrs.len()];
         // SAFETY: `c` is live; both arrays have `vrs.len()` elements.
-        unsafe { self.api().fmi2GetString(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) }
+        unsafe { (self.api().get_string)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) }
     }
 
     pub fn set_string(&self, vrs: &[u32], values: &[&CStr]) -> u32 {
         assert_eq!(vrs.len(), values.len());
-        let ptrs: Vec<sys::fmi2String> = values.iter().map(|s| s.as_ptr()).collect();
+        let ptrs: Vec<fmi2String> = values.iter().map(|s| s.as_ptr()).collect();
         // SAFETY: `c` is live; both arrays have `vrs.len()` elements.
-        unsafe { self.api().fmi2SetString(self.c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) }
+        unsafe { (self.api().set_string)(self.c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) }
     }
 
     pub fn last_successful_time(&self) -> (u32, f64) {
         let mut t = f64::NAN;
         // SAFETY: `c` is live; `t` is writable.
-        let s = unsafe { self.api().fmi2GetRealStatus(self.c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) };
+        let s = unsafe { (self.api().get_real_status)(self.c, LAST_SUCCESSFUL_TIME, &mut t) };
         (s, t)
+    }
+
+    /// `fmi2GetFMUstate` into `*state` (NULL passed for `None`).
+    pub fn get_fmu_state(&self, state: Option<&mut fmi2FMUstate>) -> u32 {
+        let p = state.map_or(std::ptr::null_mut(), |s| s as *mut fmi2FMUstate);
+        // SAFETY: `c` is live; `p` is NULL or a writable local of the caller.
+        unsafe { (self.api().get_fmu_state)(self.c, p) }
+    }
+
+    /// `fmi2SetFMUstate`; `state` is NULL or one this FMU returned and not yet freed.
+    // `state` is an opaque handle that this crate never dereferences; the FMU checks its
+    // header (magic number, GUID) before it uses it, and refuses NULL, freed and foreign
+    // states (the misuse table tests exactly that).
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
+    pub fn set_fmu_state(&self, state: fmi2FMUstate) -> u32 {
+        // SAFETY: `c` is live; the FMU checks the state's header before it uses it.
+        unsafe { (self.api().set_fmu_state)(self.c, state) }
+    }
+
+    /// `fmi2FreeFMUstate` of `*state` (NULL passed for `None`).
+    pub fn free_fmu_state(&self, state: Option<&mut fmi2FMUstate>) -> u32 {
+        let p = state.map_or(std::ptr::null_mut(), |s| s as *mut fmi2FMUstate);
+        // SAFETY: `c` is live; `p` is NULL or a writable local of the caller.
+        unsafe { (self.api().free_fmu_state)(self.c, p) }
+    }
+
+    /// `fmi2SerializedFMUstateSize` into `*size` (NULL passed for `None`).
+    // `state` is an opaque handle that this crate never dereferences; the FMU checks its
+    // header (magic number, GUID) before it uses it, and refuses NULL, freed and foreign
+    // states (the misuse table tests exactly that).
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
+    pub fn serialized_fmu_state_size(&self, state: fmi2FMUstate, size: Option<&mut usize>) -> u32 {
+        let p = size.map_or(std::ptr::null_mut(), |s| s as *mut usize);
+        // SAFETY: `c` is live; `p` is NULL or a writable local of the caller.
+        unsafe { (self.api().serialized_fmu_state_size)(self.c, state, p) }
+    }
+
+    /// `fmi2SerializeFMUstate` into the first `size` bytes of `buffer` (NULL passed for
+    /// `None`); `size` may not exceed the buffer.
+    // `state` is an opaque handle that this crate never dereferences; the FMU checks its
+    // header (magic number, GUID) before it uses it, and refuses NULL, freed and foreign
+    // states (the misuse table tests exactly that).
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
+    pub fn serialize_fmu_state(&self, state: fmi2FMUstate, buffer: Option<&mut [u8]>, size: usize) -> u32 {
+        let p = match buffer {
+            Some(b) => {
+                assert!(size <= b.len(), "serialize_fmu_state: size {size} > buffer {}", b.len());
+                b.as_mut_ptr().cast()
+            }
+            None => std::ptr::null_mut(),
+        };
+        // SAFETY: `c` is live; `p` is NULL or has at least `size` writable bytes.
+        unsafe { (self.api().serialize_fmu_state)(self.c, state, p, size) }
+    }
+
+    /// `fmi2DeSerializeFMUstate` of `bytes` into `*state` (NULL passed for `None`).
+    pub fn deserialize_fmu_state(&self, bytes: &[u8], state: Option<&mut fmi2FMUstate>) -> u32 {
+        let p = state.map_or(std::ptr::null_mut(), |s| s as *mut fmi2FMUstate);
+        // SAFETY: `c` is live; `bytes` is a valid slice; `p` is NULL or a writable local.
+        unsafe { (self.api().deserialize_fmu_state)(self.c, bytes.as_ptr().cast(), bytes.len(), p) }
     }
 
     /// `fmi2FreeInstance`; returns what was logged since the last [`RawInstance::take_log`],
@@ -287,7 +434,7 @@ impl RawInstance<'_> {
     pub fn free(mut self) -> Vec<LogRecord> {
         self.freed = true;
         // SAFETY: `c` is live and not used again.
-        unsafe { self.api().fmi2FreeInstance(self.c) };
+        unsafe { (self.api().free_instance)(self.c) };
         self.sink.take()
     }
 
@@ -301,7 +448,7 @@ impl Drop for RawInstance<'_> {
     fn drop(&mut self) {
         if !self.freed {
             // SAFETY: `c` is live and not used again.
-            unsafe { self.fmu.api.fmi2FreeInstance(self.c) };
+            unsafe { (self.fmu.api.free_instance)(self.c) };
         }
     }
 }

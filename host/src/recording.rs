@@ -15,7 +15,7 @@ use std::collections::BTreeMap;
 use std::ffi::{CStr, c_char, c_int, c_uint, c_void};
 use std::sync::{Mutex, MutexGuard, OnceLock};
 
-use fmi::fmi2::binding as sys;
+use fmu_runtime::ffi::{fmi2CallbackFunctions, fmi2CallbackLogger};
 
 /// The log categories the plant declares in `<LogCategories>`.
 pub const DECLARED_CATEGORIES: [&str; 4] = ["logStatusError", "logStatusWarning", "logEvents", "logCalls"];
@@ -167,14 +167,14 @@ pub fn stray_records() -> Vec<(usize, LogRecord)> {
 }
 
 /// The recording logger as an `fmi2CallbackLogger`.
-pub fn recording_logger() -> sys::fmi2CallbackLogger {
+pub fn recording_logger() -> fmi2CallbackLogger {
     Some(it_recording_logger)
 }
 
 /// `fmi2CallbackFunctions` with the recording logger, `calloc`/`free` and `sink` as the
 /// environment.
-pub fn callbacks(sink: &LogSink) -> sys::fmi2CallbackFunctions {
-    sys::fmi2CallbackFunctions {
+pub fn callbacks(sink: &LogSink) -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
         logger: recording_logger(),
         allocateMemory: Some(calloc),
         freeMemory: Some(free),

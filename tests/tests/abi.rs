@@ -209,15 +209,7 @@ fn the_packaged_library_exports_exactly_the_44_fmi2_symbols() {
         "{}: defined dynamic symbols other than the 44 fmi2* functions: {extra:?}; missing: {missing:?}",
         fmu.library_path.display()
     );
-    // Every one of them resolves through the loader too.
-    let b = &fmu.api;
-    let resolved = [
-        b.fmi2GetTypesPlatform.is_ok(),
-        b.fmi2Instantiate.is_ok(),
-        b.fmi2NewDiscreteStates.is_ok(),
-        b.fmi2GetNominalsOfContinuousStates.is_ok(),
-        b.fmi2GetStringStatus.is_ok(),
-        b.fmi2DeSerializeFMUstate.is_ok(),
-    ];
-    assert!(resolved.iter().all(|&ok| ok));
+    // Every one of them resolves through the loader too: `RawFmu::load` above resolved
+    // all 44 into its function table (`fmu_host::table::resolve` fails on a missing one).
+    assert_eq!(fmu.model_identifier, "AuvCmgPlant");
 }

@@ -22,8 +22,6 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use fmi::traits::FmiImport;
-
 use fmu_host::md::{ModelDescription, Type, Unknown, Var};
 use fmu_host::paths::{controller_fmu, plant_fmu};
 use fmu_host::raw::{OK, RawFmu, RawInstance, status_name};
@@ -75,7 +73,7 @@ struct Fmu {
 impl Fmu {
     fn load(path: &std::path::Path) -> Fmu {
         let raw = RawFmu::load(path);
-        let md = ModelDescription::read(raw.import.archive_path());
+        let md = ModelDescription::read(&raw.dir);
         Fmu { raw, md }
     }
 

@@ -16,6 +16,7 @@ use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmu_host::raw::{self, ERROR, InstantiateArgs, OK, RawFmu, RawInstance, WARNING, status_name};
 use fmu_host::recording::{self, DECLARED_CATEGORIES, FmiLogCapture, LogRecord, LogSink};
 use fmu_host::sim::{Fmu, code, time_at};
+use fmu_runtime::ffi as sys;
 
 const H: f64 = 0.01;
 
@@ -949,53 +950,53 @@ fn null_pointer_arguments_are_refused() {
     type Call<'a> = Box<dyn Fn() -> u32 + 'a>;
     // SAFETY (all closures): `c` is live; every non-NULL pointer is valid for n elements.
     let cases: Vec<(&str, &str, Call<'_>)> = vec![
-        ("fmi2GetReal", "vr NULL", Box::new(|| unsafe { api.fmi2GetReal(c, null_vr, 1, realp) })),
-        ("fmi2GetReal", "value NULL", Box::new(|| unsafe { api.fmi2GetReal(c, vr.as_ptr(), 1, std::ptr::null_mut()) })),
-        ("fmi2SetReal", "vr NULL", Box::new(|| unsafe { api.fmi2SetReal(c, null_vr, 1, realp) })),
-        ("fmi2SetReal", "value NULL", Box::new(|| unsafe { api.fmi2SetReal(c, vr.as_ptr(), 1, std::ptr::null()) })),
-        ("fmi2GetInteger", "vr NULL", Box::new(|| unsafe { api.fmi2GetInteger(c, null_vr, 1, intp) })),
+        ("fmi2GetReal", "vr NULL", Box::new(|| unsafe { (api.get_real)(c, null_vr, 1, realp) })),
+        ("fmi2GetReal", "value NULL", Box::new(|| unsafe { (api.get_real)(c, vr.as_ptr(), 1, std::ptr::null_mut()) })),
+        ("fmi2SetReal", "vr NULL", Box::new(|| unsafe { (api.set_real)(c, null_vr, 1, realp) })),
+        ("fmi2SetReal", "value NULL", Box::new(|| unsafe { (api.set_real)(c, vr.as_ptr(), 1, std::ptr::null()) })),
+        ("fmi2GetInteger", "vr NULL", Box::new(|| unsafe { (api.get_integer)(c, null_vr, 1, intp) })),
         (
             "fmi2GetInteger",
             "value NULL",
-            Box::new(|| unsafe { api.fmi2GetInteger(c, vr.as_ptr(), 1, std::ptr::null_mut()) }),
+            Box::new(|| unsafe { (api.get_integer)(c, vr.as_ptr(), 1, std::ptr::null_mut()) }),
         ),
-        ("fmi2SetInteger", "vr NULL", Box::new(|| unsafe { api.fmi2SetInteger(c, null_vr, 1, intp) })),
+        ("fmi2SetInteger", "vr NULL", Box::new(|| unsafe { (api.set_integer)(c, null_vr, 1, intp) })),
         (
             "fmi2SetInteger",
             "value NULL",
-            Box::new(|| unsafe { api.fmi2SetInteger(c, vr.as_ptr(), 1, std::ptr::null()) }),
+            Box::new(|| unsafe { (api.set_integer)(c, vr.as_ptr(), 1, std::ptr::null()) }),
         ),
-        ("fmi2GetBoolean", "vr NULL", Box::new(|| unsafe { api.fmi2GetBoolean(c, null_vr, 1, intp) })),
+        ("fmi2GetBoolean", "vr NULL", Box::new(|| unsafe { (api.get_boolean)(c, null_vr, 1, intp) })),
         (
             "fmi2GetBoolean",
             "value NULL",
-            Box::new(|| unsafe { api.fmi2GetBoolean(c, vr.as_ptr(), 1, std::ptr::null_mut()) }),
+            Box::new(|| unsafe { (api.get_boolean)(c, vr.as_ptr(), 1, std::ptr::null_mut()) }),
         ),
-        ("fmi2SetBoolean", "vr NULL", Box::new(|| unsafe { api.fmi2SetBoolean(c, null_vr, 1, intp) })),
+        ("fmi2SetBoolean", "vr NULL", Box::new(|| unsafe { (api.set_boolean)(c, null_vr, 1, intp) })),
         (
             "fmi2SetBoolean",
             "value NULL",
-            Box::new(|| unsafe { api.fmi2SetBoolean(c, vr.as_ptr(), 1, std::ptr::null()) }),
+            Box::new(|| unsafe { (api.set_boolean)(c, vr.as_ptr(), 1, std::ptr::null()) }),
         ),
-        ("fmi2GetString", "vr NULL", Box::new(|| unsafe { api.fmi2GetString(c, null_vr, 1, strp) })),
+        ("fmi2GetString", "vr NULL", Box::new(|| unsafe { (api.get_string)(c, null_vr, 1, strp) })),
         (
             "fmi2GetString",
             "value NULL",
-            Box::new(|| unsafe { api.fmi2GetString(c, vr.as_ptr(), 1, std::ptr::null_mut()) }),
+            Box::new(|| unsafe { (api.get_string)(c, vr.as_ptr(), 1, std::ptr::null_mut()) }),
         ),
-        ("fmi2SetString", "vr NULL", Box::new(|| unsafe { api.fmi2SetString(c, null_vr, 1, strp) })),
-        ("fmi2SetString", "value NULL", Box::new(|| unsafe { api.fmi2SetString(c, vr.as_ptr(), 1, std::ptr::null()) })),
+        ("fmi2SetString", "vr NULL", Box::new(|| unsafe { (api.set_string)(c, null_vr, 1, strp) })),
+        ("fmi2SetString", "value NULL", Box::new(|| unsafe { (api.set_string)(c, vr.as_ptr(), 1, std::ptr::null()) })),
         (
             "fmi2SetDebugLogging",
             "categories NULL",
-            Box::new(|| unsafe { api.fmi2SetDebugLogging(c, 1, 1, std::ptr::null()) }),
+            Box::new(|| unsafe { (api.set_debug_logging)(c, 1, 1, std::ptr::null()) }),
         ),
-        ("fmi2SetDebugLogging", "categories[0] NULL", Box::new(|| unsafe { api.fmi2SetDebugLogging(c, 1, 1, strp) })),
-        ("fmi2GetRealStatus", "value NULL", Box::new(|| unsafe { api.fmi2GetRealStatus(c, 2, std::ptr::null_mut()) })),
+        ("fmi2SetDebugLogging", "categories[0] NULL", Box::new(|| unsafe { (api.set_debug_logging)(c, 1, 1, strp) })),
+        ("fmi2GetRealStatus", "value NULL", Box::new(|| unsafe { (api.get_real_status)(c, 2, std::ptr::null_mut()) })),
         (
             "fmi2GetBooleanStatus",
             "value NULL",
-            Box::new(|| unsafe { api.fmi2GetBooleanStatus(c, 3, std::ptr::null_mut()) }),
+            Box::new(|| unsafe { (api.get_boolean_status)(c, 3, std::ptr::null_mut()) }),
         ),
     ];
     for (function, what, call) in &cases {
@@ -1008,12 +1009,12 @@ fn null_pointer_arguments_are_refused() {
     inst.initialize(None);
     // SAFETY: `c` is live; zero-length arrays are never read.
     unsafe {
-        assert_eq!(api.fmi2GetReal(c, null_vr, 0, std::ptr::null_mut()), OK);
-        assert_eq!(api.fmi2SetReal(c, null_vr, 0, std::ptr::null()), OK);
-        assert_eq!(api.fmi2GetInteger(c, null_vr, 0, std::ptr::null_mut()), OK);
-        assert_eq!(api.fmi2SetBoolean(c, null_vr, 0, std::ptr::null()), OK);
-        assert_eq!(api.fmi2GetString(c, null_vr, 0, std::ptr::null_mut()), OK);
-        assert_eq!(api.fmi2SetDebugLogging(c, 0, 0, std::ptr::null()), OK);
+        assert_eq!((api.get_real)(c, null_vr, 0, std::ptr::null_mut()), OK);
+        assert_eq!((api.set_real)(c, null_vr, 0, std::ptr::null()), OK);
+        assert_eq!((api.get_integer)(c, null_vr, 0, std::ptr::null_mut()), OK);
+        assert_eq!((api.set_boolean)(c, null_vr, 0, std::ptr::null()), OK);
+        assert_eq!((api.get_string)(c, null_vr, 0, std::ptr::null_mut()), OK);
+        assert_eq!((api.set_debug_logging)(c, 0, 0, std::ptr::null()), OK);
     }
     assert!(raw_log(&inst, name).iter().all(|r| r.status == OK));
     assert_eq!(inst.do_step(0.0, H), OK);
@@ -1028,11 +1029,11 @@ fn try_instantiate(fmu: &RawFmu, sink: &LogSink, args: &InstantiateArgs<'_>) -> 
     if created {
         // SAFETY: `c` was just returned by fmi2Instantiate.
         unsafe {
-            assert_eq!(fmu.api.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
-            assert_eq!(fmu.api.fmi2EnterInitializationMode(c), OK);
-            assert_eq!(fmu.api.fmi2ExitInitializationMode(c), OK);
-            assert_eq!(fmu.api.fmi2DoStep(c, 0.0, H, 1), OK);
-            fmu.api.fmi2FreeInstance(c);
+            assert_eq!((fmu.api.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0), OK);
+            assert_eq!((fmu.api.enter_initialization_mode)(c), OK);
+            assert_eq!((fmu.api.exit_initialization_mode)(c), OK);
+            assert_eq!((fmu.api.do_step)(c, 0.0, H, 1), OK);
+            (fmu.api.free_instance)(c);
         }
     }
     (created, sink.take())
@@ -1068,7 +1069,7 @@ fn instantiate_refuses_bad_arguments_with_a_reason() {
         ("instanceName not UTF-8", InstantiateArgs { name: Some(not_utf8), ..good }, "?", "instanceName"),
         (
             "fmuType ModelExchange",
-            InstantiateArgs { fmu_type: fmi::fmi2::binding::fmi2Type_fmi2ModelExchange, ..good },
+            InstantiateArgs { fmu_type: raw::MODEL_EXCHANGE, ..good },
             "inst-args",
             "ModelExchange",
         ),
@@ -1098,9 +1099,9 @@ fn instantiate_refuses_bad_arguments_with_a_reason() {
     assert!(!c.is_null(), "a NULL logger is legal");
     // SAFETY: `c` is a live component; refused calls must not try to log through NULL.
     unsafe {
-        assert_eq!(fmu.api.fmi2DoStep(c, 0.0, H, 1), ERROR);
-        assert_eq!(fmu.api.fmi2Reset(c), OK);
-        fmu.api.fmi2FreeInstance(c);
+        assert_eq!((fmu.api.do_step)(c, 0.0, H, 1), ERROR);
+        assert_eq!((fmu.api.reset)(c), OK);
+        (fmu.api.free_instance)(c);
     }
     // Without memory callbacks (canNotUseMemoryManagementFunctions = true): accepted.
     let mut no_memory = recording::callbacks(&sink);
@@ -1165,8 +1166,8 @@ fn model_exchange_and_unsupported_calls_are_refused() {
     let c = inst.c;
     let mut x = [0.0f64; 17];
     let mut b = [0i32; 2];
-    let mut ev = fmi::fmi2::binding::fmi2EventInfo::default();
-    let mut state: fmi::fmi2::binding::fmi2FMUstate = std::ptr::null_mut();
+    let mut ev = sys::fmi2EventInfo::default();
+    let mut state: sys::fmi2FMUstate = std::ptr::null_mut();
     let mut size = 0usize;
     let mut byte = [0 as c_char; 8];
     let vr = [0u32];
@@ -1175,62 +1176,62 @@ fn model_exchange_and_unsupported_calls_are_refused() {
     let mut str_out: *const c_char = std::ptr::null();
     let xp = x.as_mut_ptr();
     let bp = b.as_mut_ptr();
-    let evp: *mut fmi::fmi2::binding::fmi2EventInfo = &mut ev;
-    let statep: *mut fmi::fmi2::binding::fmi2FMUstate = &mut state;
+    let evp: *mut sys::fmi2EventInfo = &mut ev;
+    let statep: *mut sys::fmi2FMUstate = &mut state;
     let sizep: *mut usize = &mut size;
     let bytep = byte.as_mut_ptr();
     let statusp: *mut u32 = &mut status;
     let strp: *mut *const c_char = &mut str_out;
-    type Call<'a> = Box<dyn Fn(fmi::fmi2::binding::fmi2Component) -> u32 + 'a>;
+    type Call<'a> = Box<dyn Fn(sys::fmi2Component) -> u32 + 'a>;
     // SAFETY (all closures): `c` is live or NULL; every pointer is valid for what it says.
     let calls: Vec<(&str, Call<'_>)> = vec![
-        ("fmi2EnterEventMode", Box::new(|c| unsafe { api.fmi2EnterEventMode(c) })),
-        ("fmi2NewDiscreteStates", Box::new(|c| unsafe { api.fmi2NewDiscreteStates(c, evp) })),
-        ("fmi2EnterContinuousTimeMode", Box::new(|c| unsafe { api.fmi2EnterContinuousTimeMode(c) })),
-        ("fmi2CompletedIntegratorStep", Box::new(|c| unsafe { api.fmi2CompletedIntegratorStep(c, 1, bp, bp.add(1)) })),
-        ("fmi2SetTime", Box::new(|c| unsafe { api.fmi2SetTime(c, 0.5) })),
-        ("fmi2SetContinuousStates", Box::new(|c| unsafe { api.fmi2SetContinuousStates(c, xp, 17) })),
-        ("fmi2GetDerivatives", Box::new(|c| unsafe { api.fmi2GetDerivatives(c, xp, 17) })),
-        ("fmi2GetEventIndicators", Box::new(|c| unsafe { api.fmi2GetEventIndicators(c, xp, 0) })),
-        ("fmi2GetContinuousStates", Box::new(|c| unsafe { api.fmi2GetContinuousStates(c, xp, 17) })),
+        ("fmi2EnterEventMode", Box::new(|c| unsafe { (api.enter_event_mode)(c) })),
+        ("fmi2NewDiscreteStates", Box::new(|c| unsafe { (api.new_discrete_states)(c, evp) })),
+        ("fmi2EnterContinuousTimeMode", Box::new(|c| unsafe { (api.enter_continuous_time_mode)(c) })),
+        ("fmi2CompletedIntegratorStep", Box::new(|c| unsafe { (api.completed_integrator_step)(c, 1, bp, bp.add(1)) })),
+        ("fmi2SetTime", Box::new(|c| unsafe { (api.set_time)(c, 0.5) })),
+        ("fmi2SetContinuousStates", Box::new(|c| unsafe { (api.set_continuous_states)(c, xp, 17) })),
+        ("fmi2GetDerivatives", Box::new(|c| unsafe { (api.get_derivatives)(c, xp, 17) })),
+        ("fmi2GetEventIndicators", Box::new(|c| unsafe { (api.get_event_indicators)(c, xp, 0) })),
+        ("fmi2GetContinuousStates", Box::new(|c| unsafe { (api.get_continuous_states)(c, xp, 17) })),
         (
             "fmi2GetNominalsOfContinuousStates",
-            Box::new(|c| unsafe { api.fmi2GetNominalsOfContinuousStates(c, xp, 17) }),
+            Box::new(|c| unsafe { (api.get_nominals_of_continuous_states)(c, xp, 17) }),
         ),
-        ("fmi2GetFMUstate", Box::new(|c| unsafe { api.fmi2GetFMUstate(c, statep) })),
-        ("fmi2SetFMUstate", Box::new(|c| unsafe { api.fmi2SetFMUstate(c, std::ptr::null_mut()) })),
-        ("fmi2FreeFMUstate", Box::new(|c| unsafe { api.fmi2FreeFMUstate(c, statep) })),
+        ("fmi2GetFMUstate", Box::new(|c| unsafe { (api.get_fmu_state)(c, statep) })),
+        ("fmi2SetFMUstate", Box::new(|c| unsafe { (api.set_fmu_state)(c, std::ptr::null_mut()) })),
+        ("fmi2FreeFMUstate", Box::new(|c| unsafe { (api.free_fmu_state)(c, statep) })),
         (
             "fmi2SerializedFMUstateSize",
-            Box::new(|c| unsafe { api.fmi2SerializedFMUstateSize(c, std::ptr::null_mut(), sizep) }),
+            Box::new(|c| unsafe { (api.serialized_fmu_state_size)(c, std::ptr::null_mut(), sizep) }),
         ),
         (
             "fmi2SerializeFMUstate",
-            Box::new(|c| unsafe { api.fmi2SerializeFMUstate(c, std::ptr::null_mut(), bytep, 8) }),
+            Box::new(|c| unsafe { (api.serialize_fmu_state)(c, std::ptr::null_mut(), bytep, 8) }),
         ),
-        ("fmi2DeSerializeFMUstate", Box::new(|c| unsafe { api.fmi2DeSerializeFMUstate(c, bytep, 8, statep) })),
+        ("fmi2DeSerializeFMUstate", Box::new(|c| unsafe { (api.deserialize_fmu_state)(c, bytep, 8, statep) })),
         (
             "fmi2GetDirectionalDerivative",
-            Box::new(|c| unsafe { api.fmi2GetDirectionalDerivative(c, vr.as_ptr(), 1, vr.as_ptr(), 1, xp, xp.add(1)) }),
+            Box::new(|c| unsafe { (api.get_directional_derivative)(c, vr.as_ptr(), 1, vr.as_ptr(), 1, xp, xp.add(1)) }),
         ),
         (
             "fmi2SetRealInputDerivatives",
-            Box::new(|c| unsafe { api.fmi2SetRealInputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), xp) }),
+            Box::new(|c| unsafe { (api.set_real_input_derivatives)(c, vr.as_ptr(), 1, order.as_ptr(), xp) }),
         ),
         (
             "fmi2GetRealOutputDerivatives",
-            Box::new(|c| unsafe { api.fmi2GetRealOutputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), xp) }),
+            Box::new(|c| unsafe { (api.get_real_output_derivatives)(c, vr.as_ptr(), 1, order.as_ptr(), xp) }),
         ),
-        ("fmi2CancelStep", Box::new(|c| unsafe { api.fmi2CancelStep(c) })),
+        ("fmi2CancelStep", Box::new(|c| unsafe { (api.cancel_step)(c) })),
     ];
     // Status kinds the FMU cannot give: fmi2Discard (FMI 2.0.4 §2.1.3), the instance stays
     // in StepComplete; on a NULL component still fmi2Error.
     let discarded: Vec<(&str, Call<'_>)> = vec![
-        ("fmi2GetStatus", Box::new(|c| unsafe { api.fmi2GetStatus(c, 0, statusp) })),
-        ("fmi2GetRealStatus", Box::new(|c| unsafe { api.fmi2GetRealStatus(c, 0, xp) })),
-        ("fmi2GetIntegerStatus", Box::new(|c| unsafe { api.fmi2GetIntegerStatus(c, 1, bp) })),
-        ("fmi2GetBooleanStatus", Box::new(|c| unsafe { api.fmi2GetBooleanStatus(c, 2, bp) })),
-        ("fmi2GetStringStatus", Box::new(|c| unsafe { api.fmi2GetStringStatus(c, 1, strp) })),
+        ("fmi2GetStatus", Box::new(|c| unsafe { (api.get_status)(c, 0, statusp) })),
+        ("fmi2GetRealStatus", Box::new(|c| unsafe { (api.get_real_status)(c, 0, xp) })),
+        ("fmi2GetIntegerStatus", Box::new(|c| unsafe { (api.get_integer_status)(c, 1, bp) })),
+        ("fmi2GetBooleanStatus", Box::new(|c| unsafe { (api.get_boolean_status)(c, 2, bp) })),
+        ("fmi2GetStringStatus", Box::new(|c| unsafe { (api.get_string_status)(c, 1, strp) })),
     ];
     // With canGetAndSetFMUstate, fmi2GetFMUstate(&NULL) is legal (a new state) and so is
     // fmi2FreeFMUstate(&NULL) (ignored); the other FMU state calls above pass a NULL state
@@ -1266,7 +1267,7 @@ fn model_exchange_and_unsupported_calls_are_refused() {
     assert_eq!(inst.do_step(0.0, H), OK);
     let mut terminated = 7;
     // SAFETY: `c` is live; the out pointer is valid.
-    assert_eq!(unsafe { api.fmi2GetBooleanStatus(c, 3, &mut terminated) }, OK);
+    assert_eq!(unsafe { (api.get_boolean_status)(c, 3, &mut terminated) }, OK);
     assert_eq!(terminated, 0, "fmi2Terminated");
     assert_eq!(inst.last_successful_time(), (OK, H));
     assert!(raw_log(&inst, name).iter().all(|r| r.status == OK));
@@ -1278,7 +1279,7 @@ fn model_exchange_and_unsupported_calls_are_refused() {
 fn calls_on_a_null_component_return_an_error() {
     let env = Env::new();
     let api = &env.raw.api;
-    let n: fmi::fmi2::binding::fmi2Component = std::ptr::null_mut();
+    let n: sys::fmi2Component = std::ptr::null_mut();
     let vr = [0u32];
     let mut v = [0.0f64];
     let mut i = [0i32];
@@ -1287,29 +1288,29 @@ fn calls_on_a_null_component_return_an_error() {
     // SAFETY: a NULL component must be refused before anything is dereferenced.
     unsafe {
         let statuses = [
-            ("fmi2SetDebugLogging", api.fmi2SetDebugLogging(n, 1, 0, std::ptr::null())),
-            ("fmi2SetupExperiment", api.fmi2SetupExperiment(n, 0, 0.0, 0.0, 0, 0.0)),
-            ("fmi2EnterInitializationMode", api.fmi2EnterInitializationMode(n)),
-            ("fmi2ExitInitializationMode", api.fmi2ExitInitializationMode(n)),
-            ("fmi2Terminate", api.fmi2Terminate(n)),
-            ("fmi2Reset", api.fmi2Reset(n)),
-            ("fmi2GetReal", api.fmi2GetReal(n, vr.as_ptr(), 1, v.as_mut_ptr())),
-            ("fmi2GetInteger", api.fmi2GetInteger(n, vr.as_ptr(), 1, i.as_mut_ptr())),
-            ("fmi2GetBoolean", api.fmi2GetBoolean(n, vr.as_ptr(), 1, i.as_mut_ptr())),
-            ("fmi2GetString", api.fmi2GetString(n, vr.as_ptr(), 1, s.as_mut_ptr())),
-            ("fmi2SetReal", api.fmi2SetReal(n, vr.as_ptr(), 1, v.as_ptr())),
-            ("fmi2SetInteger", api.fmi2SetInteger(n, vr.as_ptr(), 1, i.as_ptr())),
-            ("fmi2SetBoolean", api.fmi2SetBoolean(n, vr.as_ptr(), 1, i.as_ptr())),
-            ("fmi2SetString", api.fmi2SetString(n, vr.as_ptr(), 1, s.as_ptr())),
-            ("fmi2DoStep", api.fmi2DoStep(n, 0.0, H, 1)),
-            ("fmi2GetRealStatus", api.fmi2GetRealStatus(n, 2, &mut t)),
+            ("fmi2SetDebugLogging", (api.set_debug_logging)(n, 1, 0, std::ptr::null())),
+            ("fmi2SetupExperiment", (api.setup_experiment)(n, 0, 0.0, 0.0, 0, 0.0)),
+            ("fmi2EnterInitializationMode", (api.enter_initialization_mode)(n)),
+            ("fmi2ExitInitializationMode", (api.exit_initialization_mode)(n)),
+            ("fmi2Terminate", (api.terminate)(n)),
+            ("fmi2Reset", (api.reset)(n)),
+            ("fmi2GetReal", (api.get_real)(n, vr.as_ptr(), 1, v.as_mut_ptr())),
+            ("fmi2GetInteger", (api.get_integer)(n, vr.as_ptr(), 1, i.as_mut_ptr())),
+            ("fmi2GetBoolean", (api.get_boolean)(n, vr.as_ptr(), 1, i.as_mut_ptr())),
+            ("fmi2GetString", (api.get_string)(n, vr.as_ptr(), 1, s.as_mut_ptr())),
+            ("fmi2SetReal", (api.set_real)(n, vr.as_ptr(), 1, v.as_ptr())),
+            ("fmi2SetInteger", (api.set_integer)(n, vr.as_ptr(), 1, i.as_ptr())),
+            ("fmi2SetBoolean", (api.set_boolean)(n, vr.as_ptr(), 1, i.as_ptr())),
+            ("fmi2SetString", (api.set_string)(n, vr.as_ptr(), 1, s.as_ptr())),
+            ("fmi2DoStep", (api.do_step)(n, 0.0, H, 1)),
+            ("fmi2GetRealStatus", (api.get_real_status)(n, 2, &mut t)),
         ];
         for (function, st) in statuses {
             assert_eq!(st, ERROR, "{function}(NULL, ...) returned {}", status_name(st));
         }
-        api.fmi2FreeInstance(n); // must simply return
-        assert!(!api.fmi2GetVersion().is_null() && CStr::from_ptr(api.fmi2GetVersion()) == c"2.0");
-        assert!(CStr::from_ptr(api.fmi2GetTypesPlatform()) == c"default");
+        (api.free_instance)(n); // must simply return
+        assert!(!(api.get_version)().is_null() && CStr::from_ptr((api.get_version)()) == c"2.0");
+        assert!(CStr::from_ptr((api.get_types_platform)()) == c"default");
     }
     assert_no_stray_records();
 }
@@ -1434,32 +1435,32 @@ fn fmu_state_calls_with_bad_arguments_are_refused() {
     let c = inst.c;
     inst.initialize(None);
     assert_eq!(inst.do_step(0.0, H), OK);
-    let mut state: fmi::fmi2::binding::fmi2FMUstate = std::ptr::null_mut();
+    let mut state: sys::fmi2FMUstate = std::ptr::null_mut();
     // SAFETY: `c` is live, `state` is a valid out pointer.
-    assert_eq!(unsafe { api.fmi2GetFMUstate(c, &mut state) }, OK);
+    assert_eq!(unsafe { (api.get_fmu_state)(c, &mut state) }, OK);
     assert!(!state.is_null());
     let mut bytes = Vec::new();
     if env.fmu.can_serialize_fmu_state() {
         let mut size = 0usize;
         // SAFETY: `state` came from fmi2GetFMUstate of `c`; the buffer has `size` bytes.
         unsafe {
-            assert_eq!(api.fmi2SerializedFMUstateSize(c, state, &mut size), OK);
+            assert_eq!((api.serialized_fmu_state_size)(c, state, &mut size), OK);
             bytes = vec![0 as c_char; size];
-            assert_eq!(api.fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr(), size), OK);
+            assert_eq!((api.serialize_fmu_state)(c, state, bytes.as_mut_ptr(), size), OK);
         }
         assert!(size > 100, "serialized state of {size} bytes");
     }
     let _ = raw_log(&inst, name);
 
-    let mut out: fmi::fmi2::binding::fmi2FMUstate = std::ptr::null_mut();
+    let mut out: sys::fmi2FMUstate = std::ptr::null_mut();
     let mut size = 0usize;
     let mut small = vec![0 as c_char; 16];
     type Call<'a> = Box<dyn FnMut() -> u32 + 'a>;
     let mut cases: Vec<(&str, &str, Call<'_>)> = vec![
         // SAFETY (all): `c` is live; pointers are NULL or valid as stated.
-        ("fmi2SetFMUstate", "a NULL state", Box::new(|| unsafe { api.fmi2SetFMUstate(c, std::ptr::null_mut()) })),
-        ("fmi2GetFMUstate", "a NULL out pointer", Box::new(|| unsafe { api.fmi2GetFMUstate(c, std::ptr::null_mut()) })),
-        ("fmi2FreeFMUstate", "a NULL pointer", Box::new(|| unsafe { api.fmi2FreeFMUstate(c, std::ptr::null_mut()) })),
+        ("fmi2SetFMUstate", "a NULL state", Box::new(|| unsafe { (api.set_fmu_state)(c, std::ptr::null_mut()) })),
+        ("fmi2GetFMUstate", "a NULL out pointer", Box::new(|| unsafe { (api.get_fmu_state)(c, std::ptr::null_mut()) })),
+        ("fmi2FreeFMUstate", "a NULL pointer", Box::new(|| unsafe { (api.free_fmu_state)(c, std::ptr::null_mut()) })),
     ];
     if env.fmu.can_serialize_fmu_state() {
         let n = bytes.len();
@@ -1468,49 +1469,49 @@ fn fmu_state_calls_with_bad_arguments_are_refused() {
         let mut truncated = bytes.clone();
         truncated.truncate(n - 1);
         let (flipped, truncated) = (flipped, truncated);
-        let outp: *mut fmi::fmi2::binding::fmi2FMUstate = &mut out;
+        let outp: *mut sys::fmi2FMUstate = &mut out;
         let sizep: *mut usize = &mut size;
         let smallp = small.as_mut_ptr();
         cases.extend::<Vec<(&str, &str, Call<'_>)>>(vec![
             (
                 "fmi2SerializedFMUstateSize",
                 "a NULL state",
-                Box::new(move || unsafe { api.fmi2SerializedFMUstateSize(c, std::ptr::null_mut(), sizep) }),
+                Box::new(move || unsafe { (api.serialized_fmu_state_size)(c, std::ptr::null_mut(), sizep) }),
             ),
             (
                 "fmi2SerializedFMUstateSize",
                 "a NULL size pointer",
-                Box::new(move || unsafe { api.fmi2SerializedFMUstateSize(c, state, std::ptr::null_mut()) }),
+                Box::new(move || unsafe { (api.serialized_fmu_state_size)(c, state, std::ptr::null_mut()) }),
             ),
             (
                 "fmi2SerializeFMUstate",
                 "a buffer that is too small",
-                Box::new(move || unsafe { api.fmi2SerializeFMUstate(c, state, smallp, 16) }),
+                Box::new(move || unsafe { (api.serialize_fmu_state)(c, state, smallp, 16) }),
             ),
             (
                 "fmi2SerializeFMUstate",
                 "a NULL buffer",
-                Box::new(move || unsafe { api.fmi2SerializeFMUstate(c, state, std::ptr::null_mut(), 64) }),
+                Box::new(move || unsafe { (api.serialize_fmu_state)(c, state, std::ptr::null_mut(), 64) }),
             ),
             (
                 "fmi2DeSerializeFMUstate",
                 "one flipped bit",
-                Box::new(move || unsafe { api.fmi2DeSerializeFMUstate(c, flipped.as_ptr(), n, outp) }),
+                Box::new(move || unsafe { (api.deserialize_fmu_state)(c, flipped.as_ptr(), n, outp) }),
             ),
             (
                 "fmi2DeSerializeFMUstate",
                 "one byte missing",
-                Box::new(move || unsafe { api.fmi2DeSerializeFMUstate(c, truncated.as_ptr(), n - 1, outp) }),
+                Box::new(move || unsafe { (api.deserialize_fmu_state)(c, truncated.as_ptr(), n - 1, outp) }),
             ),
             (
                 "fmi2DeSerializeFMUstate",
                 "a NULL buffer",
-                Box::new(move || unsafe { api.fmi2DeSerializeFMUstate(c, std::ptr::null(), n, outp) }),
+                Box::new(move || unsafe { (api.deserialize_fmu_state)(c, std::ptr::null(), n, outp) }),
             ),
             (
                 "fmi2DeSerializeFMUstate",
                 "an empty buffer",
-                Box::new(move || unsafe { api.fmi2DeSerializeFMUstate(c, std::ptr::null(), 0, outp) }),
+                Box::new(move || unsafe { (api.deserialize_fmu_state)(c, std::ptr::null(), 0, outp) }),
             ),
         ]);
     }
@@ -1532,14 +1533,14 @@ fn fmu_state_calls_with_bad_arguments_are_refused() {
     // A valid state still restores (into StepComplete at t = h) and is freed: *FMUstate = NULL.
     // SAFETY: `state` is a live state of this instance.
     unsafe {
-        assert_eq!(api.fmi2SetFMUstate(c, state), OK);
+        assert_eq!((api.set_fmu_state)(c, state), OK);
         assert_eq!(inst.last_successful_time(), (OK, H));
-        assert_eq!(api.fmi2FreeFMUstate(c, &mut state), OK);
+        assert_eq!((api.free_fmu_state)(c, &mut state), OK);
     }
     assert!(state.is_null(), "fmi2FreeFMUstate must set *FMUstate to NULL");
-    let mut none: fmi::fmi2::binding::fmi2FMUstate = std::ptr::null_mut();
+    let mut none: sys::fmi2FMUstate = std::ptr::null_mut();
     // SAFETY: freeing a NULL state is defined as doing nothing.
-    assert_eq!(unsafe { api.fmi2FreeFMUstate(c, &mut none) }, OK);
+    assert_eq!(unsafe { (api.free_fmu_state)(c, &mut none) }, OK);
     assert!(raw_log(&inst, name).iter().all(|r| r.status == OK));
     drop(inst);
     assert_no_stray_records();

@@ -23,12 +23,12 @@ use std::collections::BTreeMap;
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::fmt::Write as _;
 
-use fmi::fmi2::binding as sys;
 use fmu_host::closed_loop::Side;
 use fmu_host::md::{Type, Var};
-use fmu_host::raw::{DISCARD, ERROR, FATAL, InstantiateArgs, OK, RawInstance, WARNING, status_name};
+use fmu_host::raw::{self, DISCARD, ERROR, FATAL, Functions, InstantiateArgs, OK, RawInstance, WARNING, status_name};
 use fmu_host::recording::{self, LogRecord, LogSink, record_problem};
 use fmu_host::sim::time_at;
+use fmu_runtime::ffi as sys;
 
 type Comp = sys::fmi2Component;
 type FmuState = sys::fmi2FMUstate;
@@ -187,18 +187,18 @@ impl<'a> Harness<'a> {
         let mut error_state: FmuState = std::ptr::null_mut();
         // SAFETY: `keeper` and `broken` are live components; the out pointers are valid.
         unsafe {
-            assert_eq!(api.fmi2GetFMUstate(keeper.c, &mut saved), OK);
+            assert_eq!((api.get_fmu_state)(keeper.c, &mut saved), OK);
             let broken = fut.side.fmu.instantiate(&format!("{}.broken", fut.id), false);
             reach(fut, &broken, Reach::E);
-            assert_eq!(api.fmi2GetFMUstate(broken.c, &mut error_state), OK);
+            assert_eq!((api.get_fmu_state)(broken.c, &mut error_state), OK);
             drop(broken); // the state outlives the instance that saved it
         }
         let mut size = 0usize;
         // SAFETY: as above; the buffer has `size` bytes.
         let bytes = unsafe {
-            assert_eq!(api.fmi2SerializedFMUstateSize(keeper.c, saved, &mut size), OK);
+            assert_eq!((api.serialized_fmu_state_size)(keeper.c, saved, &mut size), OK);
             let mut b = vec![0 as c_char; size];
-            assert_eq!(api.fmi2SerializeFMUstate(keeper.c, saved, b.as_mut_ptr(), size), OK);
+            assert_eq!((api.serialize_fmu_state)(keeper.c, saved, b.as_mut_ptr(), size), OK);
             b
         };
         assert!(keeper.take_log().iter().all(|r| r.status == OK));
@@ -214,7 +214,7 @@ impl<'a> Harness<'a> {
         }
     }
 
-    fn api(&self) -> &sys::Fmi2Binding {
+    fn api(&self) -> &Functions {
         &self.fut.side.fmu.api
     }
 
@@ -222,7 +222,7 @@ impl<'a> Harness<'a> {
     fn temp_state(&self) -> FmuState {
         let mut s: FmuState = std::ptr::null_mut();
         // SAFETY: the keeper is live; `s` is a valid out pointer.
-        assert_eq!(unsafe { self.api().fmi2GetFMUstate(self.keeper.c, &mut s) }, OK);
+        assert_eq!(unsafe { (self.api().get_fmu_state)(self.keeper.c, &mut s) }, OK);
         s
     }
 
@@ -230,7 +230,7 @@ impl<'a> Harness<'a> {
     fn drop_state(&self, mut s: FmuState) {
         if !s.is_null() {
             // SAFETY: `s` is a live state of this FMU.
-            assert_eq!(unsafe { self.api().fmi2FreeFMUstate(self.keeper.c, &mut s) }, OK);
+            assert_eq!(unsafe { (self.api().free_fmu_state)(self.keeper.c, &mut s) }, OK);
         }
     }
 
@@ -239,7 +239,7 @@ impl<'a> Harness<'a> {
     fn recover(&self, inst: &RawInstance<'_>, name: &str) {
         let fut = self.fut;
         // SAFETY: `inst` is live and `saved` is a live state of this FMU.
-        let st = unsafe { self.api().fmi2SetFMUstate(inst.c, self.saved) };
+        let st = unsafe { (self.api().set_fmu_state)(inst.c, self.saved) };
         let log = checked_log(inst, name);
         assert_eq!(st, OK, "{name}: fmi2SetFMUstate(saved) for recovery returned {}: {log:#?}", status_name(st));
         assert!(read_row(fut, inst, name) == self.reference[K], "{name}: outputs right after fmi2SetFMUstate");
@@ -459,7 +459,7 @@ struct Ctx<'h, 'a> {
 }
 
 impl Ctx<'_, '_> {
-    fn api(&self) -> &sys::Fmi2Binding {
+    fn api(&self) -> &Functions {
         self.h.api()
     }
     fn c(&self) -> Comp {
@@ -508,7 +508,7 @@ fn good_args(h: &Harness<'_>, name: &str) -> InstArgs {
     let fmu = &h.fut.side.fmu;
     InstArgs {
         name: Some(CString::new(name).unwrap()),
-        fmu_type: sys::fmi2Type_fmi2CoSimulation,
+        fmu_type: raw::CO_SIMULATION,
         guid: Some(CString::new(fmu.guid.clone()).unwrap()),
         uri: Some(CString::new(fmu.resource_uri.clone()).unwrap()),
         callbacks: Callbacks::Recording,
@@ -639,7 +639,7 @@ fn cases() -> Vec<Case> {
             None,
             "fmuType = fmi2ModelExchange",
             Expect { want: Want::Null, log: "fmuType = fmi2ModelExchange is not supported" },
-            Run::Instantiate(|h, _| InstArgs { fmu_type: sys::fmi2Type_fmi2ModelExchange, ..good_args(h, "inst") }),
+            Run::Instantiate(|h, _| InstArgs { fmu_type: raw::MODEL_EXCHANGE, ..good_args(h, "inst") }),
         ),
         c(
             "inst-type-42",
@@ -873,7 +873,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2SetDebugLogging(c, 1, 1, NULL)",
             err("fmi2SetDebugLogging: argument categories is NULL although its length is 1"),
-            Run::Call(|x| unsafe { x.api().fmi2SetDebugLogging(x.c(), 1, 1, std::ptr::null()) }),
+            Run::Call(|x| unsafe { (x.api().set_debug_logging)(x.c(), 1, 1, std::ptr::null()) }),
         ),
         c(
             "null-sdl-category",
@@ -883,7 +883,7 @@ fn cases() -> Vec<Case> {
             err("fmi2SetDebugLogging: categories[0] is NULL"),
             Run::Call(|x| {
                 let p = [std::ptr::null::<c_char>()];
-                unsafe { x.api().fmi2SetDebugLogging(x.c(), 1, 1, p.as_ptr()) }
+                unsafe { (x.api().set_debug_logging)(x.c(), 1, 1, p.as_ptr()) }
             }),
         ),
         c(
@@ -894,7 +894,7 @@ fn cases() -> Vec<Case> {
             err("fmi2GetReal: argument vr is NULL although its length is 1"),
             Run::Call(|x| {
                 let mut v = [0.0];
-                unsafe { x.api().fmi2GetReal(x.c(), std::ptr::null(), 1, v.as_mut_ptr()) }
+                unsafe { (x.api().get_real)(x.c(), std::ptr::null(), 1, v.as_mut_ptr()) }
             }),
         ),
         c(
@@ -905,7 +905,7 @@ fn cases() -> Vec<Case> {
             err("fmi2GetReal: argument value is NULL although its length is 1"),
             Run::Call(|x| {
                 let vr = [x.output()];
-                unsafe { x.api().fmi2GetReal(x.c(), vr.as_ptr(), 1, std::ptr::null_mut()) }
+                unsafe { (x.api().get_real)(x.c(), vr.as_ptr(), 1, std::ptr::null_mut()) }
             }),
         ),
         c(
@@ -916,7 +916,7 @@ fn cases() -> Vec<Case> {
             err("fmi2GetInteger: argument vr is NULL although its length is 1"),
             Run::Call(|x| {
                 let mut v = [0];
-                unsafe { x.api().fmi2GetInteger(x.c(), std::ptr::null(), 1, v.as_mut_ptr()) }
+                unsafe { (x.api().get_integer)(x.c(), std::ptr::null(), 1, v.as_mut_ptr()) }
             }),
         ),
         c(
@@ -927,7 +927,7 @@ fn cases() -> Vec<Case> {
             err("fmi2GetInteger: argument value is NULL although its length is 1"),
             Run::Call(|x| {
                 let vr = [x.output()];
-                unsafe { x.api().fmi2GetInteger(x.c(), vr.as_ptr(), 1, std::ptr::null_mut()) }
+                unsafe { (x.api().get_integer)(x.c(), vr.as_ptr(), 1, std::ptr::null_mut()) }
             }),
         ),
         c(
@@ -938,7 +938,7 @@ fn cases() -> Vec<Case> {
             err("fmi2GetBoolean: argument vr is NULL although its length is 1"),
             Run::Call(|x| {
                 let mut v = [0];
-                unsafe { x.api().fmi2GetBoolean(x.c(), std::ptr::null(), 1, v.as_mut_ptr()) }
+                unsafe { (x.api().get_boolean)(x.c(), std::ptr::null(), 1, v.as_mut_ptr()) }
             }),
         ),
         c(
@@ -949,7 +949,7 @@ fn cases() -> Vec<Case> {
             err("fmi2GetBoolean: argument value is NULL although its length is 1"),
             Run::Call(|x| {
                 let vr = [x.output()];
-                unsafe { x.api().fmi2GetBoolean(x.c(), vr.as_ptr(), 1, std::ptr::null_mut()) }
+                unsafe { (x.api().get_boolean)(x.c(), vr.as_ptr(), 1, std::ptr::null_mut()) }
             }),
         ),
         c(
@@ -960,7 +960,7 @@ fn cases() -> Vec<Case> {
             err("fmi2GetString: argument vr is NULL although its length is 1"),
             Run::Call(|x| {
                 let mut v = [std::ptr::null()];
-                unsafe { x.api().fmi2GetString(x.c(), std::ptr::null(), 1, v.as_mut_ptr()) }
+                unsafe { (x.api().get_string)(x.c(), std::ptr::null(), 1, v.as_mut_ptr()) }
             }),
         ),
         c(
@@ -971,7 +971,7 @@ fn cases() -> Vec<Case> {
             err("fmi2GetString: argument value is NULL although its length is 1"),
             Run::Call(|x| {
                 let vr = [x.output()];
-                unsafe { x.api().fmi2GetString(x.c(), vr.as_ptr(), 1, std::ptr::null_mut()) }
+                unsafe { (x.api().get_string)(x.c(), vr.as_ptr(), 1, std::ptr::null_mut()) }
             }),
         ),
         c(
@@ -982,7 +982,7 @@ fn cases() -> Vec<Case> {
             err("fmi2SetReal: argument vr is NULL although its length is 1"),
             Run::Call(|x| {
                 let v = [0.0];
-                unsafe { x.api().fmi2SetReal(x.c(), std::ptr::null(), 1, v.as_ptr()) }
+                unsafe { (x.api().set_real)(x.c(), std::ptr::null(), 1, v.as_ptr()) }
             }),
         ),
         c(
@@ -993,7 +993,7 @@ fn cases() -> Vec<Case> {
             err("fmi2SetReal: argument value is NULL although its length is 1"),
             Run::Call(|x| {
                 let vr = [x.input()];
-                unsafe { x.api().fmi2SetReal(x.c(), vr.as_ptr(), 1, std::ptr::null()) }
+                unsafe { (x.api().set_real)(x.c(), vr.as_ptr(), 1, std::ptr::null()) }
             }),
         ),
         c(
@@ -1004,7 +1004,7 @@ fn cases() -> Vec<Case> {
             err("fmi2SetInteger: argument vr is NULL although its length is 1"),
             Run::Call(|x| {
                 let v = [0];
-                unsafe { x.api().fmi2SetInteger(x.c(), std::ptr::null(), 1, v.as_ptr()) }
+                unsafe { (x.api().set_integer)(x.c(), std::ptr::null(), 1, v.as_ptr()) }
             }),
         ),
         c(
@@ -1015,7 +1015,7 @@ fn cases() -> Vec<Case> {
             err("fmi2SetInteger: argument value is NULL although its length is 1"),
             Run::Call(|x| {
                 let vr = [x.input()];
-                unsafe { x.api().fmi2SetInteger(x.c(), vr.as_ptr(), 1, std::ptr::null()) }
+                unsafe { (x.api().set_integer)(x.c(), vr.as_ptr(), 1, std::ptr::null()) }
             }),
         ),
         c(
@@ -1026,7 +1026,7 @@ fn cases() -> Vec<Case> {
             err("fmi2SetBoolean: argument vr is NULL although its length is 1"),
             Run::Call(|x| {
                 let v = [0];
-                unsafe { x.api().fmi2SetBoolean(x.c(), std::ptr::null(), 1, v.as_ptr()) }
+                unsafe { (x.api().set_boolean)(x.c(), std::ptr::null(), 1, v.as_ptr()) }
             }),
         ),
         c(
@@ -1037,7 +1037,7 @@ fn cases() -> Vec<Case> {
             err("fmi2SetBoolean: argument value is NULL although its length is 1"),
             Run::Call(|x| {
                 let vr = [x.input()];
-                unsafe { x.api().fmi2SetBoolean(x.c(), vr.as_ptr(), 1, std::ptr::null()) }
+                unsafe { (x.api().set_boolean)(x.c(), vr.as_ptr(), 1, std::ptr::null()) }
             }),
         ),
         c(
@@ -1048,7 +1048,7 @@ fn cases() -> Vec<Case> {
             err("fmi2SetString: argument vr is NULL although its length is 1"),
             Run::Call(|x| {
                 let v = [c"x".as_ptr()];
-                unsafe { x.api().fmi2SetString(x.c(), std::ptr::null(), 1, v.as_ptr()) }
+                unsafe { (x.api().set_string)(x.c(), std::ptr::null(), 1, v.as_ptr()) }
             }),
         ),
         c(
@@ -1059,7 +1059,7 @@ fn cases() -> Vec<Case> {
             err("fmi2SetString: argument value is NULL although its length is 1"),
             Run::Call(|x| {
                 let vr = [x.input()];
-                unsafe { x.api().fmi2SetString(x.c(), vr.as_ptr(), 1, std::ptr::null()) }
+                unsafe { (x.api().set_string)(x.c(), vr.as_ptr(), 1, std::ptr::null()) }
             }),
         ),
         c(
@@ -1068,7 +1068,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2GetFMUstate(c, NULL)",
             err("fmi2GetFMUstate: argument FMUstate (an fmi2FMUstate*) is NULL"),
-            Run::Call(|x| unsafe { x.api().fmi2GetFMUstate(x.c(), std::ptr::null_mut()) }),
+            Run::Call(|x| unsafe { (x.api().get_fmu_state)(x.c(), std::ptr::null_mut()) }),
         ),
         c(
             "null-setstate",
@@ -1076,7 +1076,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2SetFMUstate(c, NULL)",
             err("fmi2SetFMUstate: argument FMUstate is NULL"),
-            Run::Call(|x| unsafe { x.api().fmi2SetFMUstate(x.c(), std::ptr::null_mut()) }),
+            Run::Call(|x| unsafe { (x.api().set_fmu_state)(x.c(), std::ptr::null_mut()) }),
         ),
         c(
             "null-freestate",
@@ -1084,7 +1084,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2FreeFMUstate(c, NULL)",
             err("fmi2FreeFMUstate: argument FMUstate (an fmi2FMUstate*) is NULL"),
-            Run::Call(|x| unsafe { x.api().fmi2FreeFMUstate(x.c(), std::ptr::null_mut()) }),
+            Run::Call(|x| unsafe { (x.api().free_fmu_state)(x.c(), std::ptr::null_mut()) }),
         ),
         c(
             "null-freestate-inner",
@@ -1094,7 +1094,7 @@ fn cases() -> Vec<Case> {
             ok(),
             Run::Call(|x| {
                 let mut s: FmuState = std::ptr::null_mut();
-                unsafe { x.api().fmi2FreeFMUstate(x.c(), &mut s) }
+                unsafe { (x.api().free_fmu_state)(x.c(), &mut s) }
             }),
         ),
         c(
@@ -1105,7 +1105,7 @@ fn cases() -> Vec<Case> {
             err("fmi2SerializedFMUstateSize: argument FMUstate is NULL"),
             Run::Call(|x| {
                 let mut n = 0;
-                unsafe { x.api().fmi2SerializedFMUstateSize(x.c(), std::ptr::null_mut(), &mut n) }
+                unsafe { (x.api().serialized_fmu_state_size)(x.c(), std::ptr::null_mut(), &mut n) }
             }),
         ),
         c(
@@ -1114,7 +1114,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2SerializedFMUstateSize(c, s, NULL)",
             err("fmi2SerializedFMUstateSize: argument size is NULL"),
-            Run::Call(|x| unsafe { x.api().fmi2SerializedFMUstateSize(x.c(), x.h.saved, std::ptr::null_mut()) }),
+            Run::Call(|x| unsafe { (x.api().serialized_fmu_state_size)(x.c(), x.h.saved, std::ptr::null_mut()) }),
         ),
         c(
             "null-serialize-state",
@@ -1124,7 +1124,7 @@ fn cases() -> Vec<Case> {
             err("fmi2SerializeFMUstate: argument FMUstate is NULL"),
             Run::Call(|x| {
                 let mut b = vec![0 as c_char; x.n_bytes()];
-                unsafe { x.api().fmi2SerializeFMUstate(x.c(), std::ptr::null_mut(), b.as_mut_ptr(), b.len()) }
+                unsafe { (x.api().serialize_fmu_state)(x.c(), std::ptr::null_mut(), b.as_mut_ptr(), b.len()) }
             }),
         ),
         c(
@@ -1134,7 +1134,7 @@ fn cases() -> Vec<Case> {
             "fmi2SerializeFMUstate(c, s, NULL, n)",
             err("fmi2SerializeFMUstate: argument serializedState is NULL although its length is"),
             Run::Call(|x| unsafe {
-                x.api().fmi2SerializeFMUstate(x.c(), x.h.saved, std::ptr::null_mut(), x.n_bytes())
+                (x.api().serialize_fmu_state)(x.c(), x.h.saved, std::ptr::null_mut(), x.n_bytes())
             }),
         ),
         c(
@@ -1145,7 +1145,7 @@ fn cases() -> Vec<Case> {
             err("fmi2DeSerializeFMUstate: argument serializedState is NULL although its length is"),
             Run::Call(|x| {
                 let mut s: FmuState = std::ptr::null_mut();
-                let st = unsafe { x.api().fmi2DeSerializeFMUstate(x.c(), std::ptr::null(), x.n_bytes(), &mut s) };
+                let st = unsafe { (x.api().deserialize_fmu_state)(x.c(), std::ptr::null(), x.n_bytes(), &mut s) };
                 x.h.drop_state(s);
                 st
             }),
@@ -1157,7 +1157,7 @@ fn cases() -> Vec<Case> {
             "fmi2DeSerializeFMUstate(c, bytes, n, NULL)",
             err("fmi2DeSerializeFMUstate: argument FMUstate (an fmi2FMUstate*) is NULL"),
             Run::Call(|x| unsafe {
-                x.api().fmi2DeSerializeFMUstate(x.c(), x.h.bytes.as_ptr(), x.n_bytes(), std::ptr::null_mut())
+                (x.api().deserialize_fmu_state)(x.c(), x.h.bytes.as_ptr(), x.n_bytes(), std::ptr::null_mut())
             }),
         ),
         c(
@@ -1167,7 +1167,7 @@ fn cases() -> Vec<Case> {
             "fmi2GetDirectionalDerivative(c, NULL, 1, NULL, 1, NULL, NULL)",
             err("fmi2GetDirectionalDerivative: providesDirectionalDerivative is false"),
             Run::Call(|x| unsafe {
-                x.api().fmi2GetDirectionalDerivative(
+                (x.api().get_directional_derivative)(
                     x.c(),
                     std::ptr::null(),
                     1,
@@ -1185,7 +1185,7 @@ fn cases() -> Vec<Case> {
             "fmi2SetRealInputDerivatives(c, NULL, 1, NULL, NULL)",
             err("fmi2SetRealInputDerivatives: canInterpolateInputs is false"),
             Run::Call(|x| unsafe {
-                x.api().fmi2SetRealInputDerivatives(x.c(), std::ptr::null(), 1, std::ptr::null(), std::ptr::null())
+                (x.api().set_real_input_derivatives)(x.c(), std::ptr::null(), 1, std::ptr::null(), std::ptr::null())
             }),
         ),
         c(
@@ -1195,7 +1195,13 @@ fn cases() -> Vec<Case> {
             "fmi2GetRealOutputDerivatives(c, NULL, 1, NULL, NULL)",
             err("fmi2GetRealOutputDerivatives: maxOutputDerivativeOrder is 0"),
             Run::Call(|x| unsafe {
-                x.api().fmi2GetRealOutputDerivatives(x.c(), std::ptr::null(), 1, std::ptr::null(), std::ptr::null_mut())
+                (x.api().get_real_output_derivatives)(
+                    x.c(),
+                    std::ptr::null(),
+                    1,
+                    std::ptr::null(),
+                    std::ptr::null_mut(),
+                )
             }),
         ),
         c(
@@ -1204,7 +1210,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2GetStatus(c, fmi2DoStepStatus, NULL)",
             err("fmi2GetStatus: argument value is NULL although its length is 1"),
-            Run::Call(|x| unsafe { x.api().fmi2GetStatus(x.c(), 0, std::ptr::null_mut()) }),
+            Run::Call(|x| unsafe { (x.api().get_status)(x.c(), 0, std::ptr::null_mut()) }),
         ),
         c(
             "null-getrealstatus",
@@ -1212,7 +1218,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2GetRealStatus(c, fmi2LastSuccessfulTime, NULL)",
             err("fmi2GetRealStatus: argument value is NULL although its length is 1"),
-            Run::Call(|x| unsafe { x.api().fmi2GetRealStatus(x.c(), 2, std::ptr::null_mut()) }),
+            Run::Call(|x| unsafe { (x.api().get_real_status)(x.c(), 2, std::ptr::null_mut()) }),
         ),
         c(
             "null-getintegerstatus",
@@ -1220,7 +1226,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2GetIntegerStatus(c, fmi2PendingStatus, NULL)",
             err("fmi2GetIntegerStatus: argument value is NULL although its length is 1"),
-            Run::Call(|x| unsafe { x.api().fmi2GetIntegerStatus(x.c(), 1, std::ptr::null_mut()) }),
+            Run::Call(|x| unsafe { (x.api().get_integer_status)(x.c(), 1, std::ptr::null_mut()) }),
         ),
         c(
             "null-getbooleanstatus",
@@ -1228,7 +1234,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2GetBooleanStatus(c, fmi2Terminated, NULL)",
             err("fmi2GetBooleanStatus: argument value is NULL although its length is 1"),
-            Run::Call(|x| unsafe { x.api().fmi2GetBooleanStatus(x.c(), 3, std::ptr::null_mut()) }),
+            Run::Call(|x| unsafe { (x.api().get_boolean_status)(x.c(), 3, std::ptr::null_mut()) }),
         ),
         c(
             "null-getstringstatus",
@@ -1236,7 +1242,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2GetStringStatus(c, fmi2PendingStatus, NULL)",
             err("fmi2GetStringStatus: argument value is NULL although its length is 1"),
-            Run::Call(|x| unsafe { x.api().fmi2GetStringStatus(x.c(), 1, std::ptr::null_mut()) }),
+            Run::Call(|x| unsafe { (x.api().get_string_status)(x.c(), 1, std::ptr::null_mut()) }),
         ),
         c(
             "null-me-pointers",
@@ -1256,10 +1262,10 @@ fn cases() -> Vec<Case> {
             Run::Call(|x| unsafe {
                 let api = x.api();
                 [
-                    api.fmi2GetReal(x.c(), std::ptr::null(), 0, std::ptr::null_mut()),
-                    api.fmi2GetInteger(x.c(), std::ptr::null(), 0, std::ptr::null_mut()),
-                    api.fmi2GetBoolean(x.c(), std::ptr::null(), 0, std::ptr::null_mut()),
-                    api.fmi2GetString(x.c(), std::ptr::null(), 0, std::ptr::null_mut()),
+                    (api.get_real)(x.c(), std::ptr::null(), 0, std::ptr::null_mut()),
+                    (api.get_integer)(x.c(), std::ptr::null(), 0, std::ptr::null_mut()),
+                    (api.get_boolean)(x.c(), std::ptr::null(), 0, std::ptr::null_mut()),
+                    (api.get_string)(x.c(), std::ptr::null(), 0, std::ptr::null_mut()),
                 ]
                 .into_iter()
                 .max()
@@ -1275,10 +1281,10 @@ fn cases() -> Vec<Case> {
             Run::Call(|x| unsafe {
                 let api = x.api();
                 [
-                    api.fmi2SetReal(x.c(), std::ptr::null(), 0, std::ptr::null()),
-                    api.fmi2SetInteger(x.c(), std::ptr::null(), 0, std::ptr::null()),
-                    api.fmi2SetBoolean(x.c(), std::ptr::null(), 0, std::ptr::null()),
-                    api.fmi2SetString(x.c(), std::ptr::null(), 0, std::ptr::null()),
+                    (api.set_real)(x.c(), std::ptr::null(), 0, std::ptr::null()),
+                    (api.set_integer)(x.c(), std::ptr::null(), 0, std::ptr::null()),
+                    (api.set_boolean)(x.c(), std::ptr::null(), 0, std::ptr::null()),
+                    (api.set_string)(x.c(), std::ptr::null(), 0, std::ptr::null()),
                 ]
                 .into_iter()
                 .max()
@@ -1291,7 +1297,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2SetDebugLogging(c, 1, 0, NULL) (all categories)",
             ok(),
-            Run::Call(|x| unsafe { x.api().fmi2SetDebugLogging(x.c(), 1, 0, std::ptr::null()) }),
+            Run::Call(|x| unsafe { (x.api().set_debug_logging)(x.c(), 1, 0, std::ptr::null()) }),
         ),
         c(
             "count-huge-vr",
@@ -1299,7 +1305,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2GetReal(c, NULL, SIZE_MAX, NULL)",
             err("fmi2GetReal: argument vr is NULL although its length is 18446744073709551615"),
-            Run::Call(|x| unsafe { x.api().fmi2GetReal(x.c(), std::ptr::null(), usize::MAX, std::ptr::null_mut()) }),
+            Run::Call(|x| unsafe { (x.api().get_real)(x.c(), std::ptr::null(), usize::MAX, std::ptr::null_mut()) }),
         ),
         c(
             "count-huge-value",
@@ -1307,7 +1313,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2SetReal(c, NULL, SIZE_MAX, NULL)",
             err("fmi2SetReal: argument vr is NULL although its length is 18446744073709551615"),
-            Run::Call(|x| unsafe { x.api().fmi2SetReal(x.c(), std::ptr::null(), usize::MAX, std::ptr::null()) }),
+            Run::Call(|x| unsafe { (x.api().set_real)(x.c(), std::ptr::null(), usize::MAX, std::ptr::null()) }),
         ),
         c(
             "count-huge-sdl",
@@ -1315,7 +1321,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2SetDebugLogging(c, 1, SIZE_MAX, NULL)",
             err("fmi2SetDebugLogging: argument categories is NULL although its length is 18446744073709551615"),
-            Run::Call(|x| unsafe { x.api().fmi2SetDebugLogging(x.c(), 1, usize::MAX, std::ptr::null()) }),
+            Run::Call(|x| unsafe { (x.api().set_debug_logging)(x.c(), 1, usize::MAX, std::ptr::null()) }),
         ),
         c(
             "count-partial",
@@ -1339,7 +1345,7 @@ fn cases() -> Vec<Case> {
             err("is too small: the serialized state needs"),
             Run::Call(|x| {
                 let mut b = vec![0 as c_char; x.n_bytes()];
-                unsafe { x.api().fmi2SerializeFMUstate(x.c(), x.h.saved, b.as_mut_ptr(), x.n_bytes() - 1) }
+                unsafe { (x.api().serialize_fmu_state)(x.c(), x.h.saved, b.as_mut_ptr(), x.n_bytes() - 1) }
             }),
         ),
         c(
@@ -1351,7 +1357,7 @@ fn cases() -> Vec<Case> {
             Run::Call(|x| {
                 let n = x.n_bytes();
                 let mut b = vec![0x55 as c_char; n + 64];
-                let st = unsafe { x.api().fmi2SerializeFMUstate(x.c(), x.h.saved, b.as_mut_ptr(), n + 64) };
+                let st = unsafe { (x.api().serialize_fmu_state)(x.c(), x.h.saved, b.as_mut_ptr(), n + 64) };
                 assert!(
                     b[..n] == x.h.bytes[..] && b[n..].iter().all(|&y| y == 0x55),
                     "serialization into a larger buffer"
@@ -1387,7 +1393,7 @@ fn cases() -> Vec<Case> {
             err("fmi2DeSerializeFMUstate: argument serializedState (size = 0) refused"),
             Run::Call(|x| {
                 let mut s: FmuState = std::ptr::null_mut();
-                let st = unsafe { x.api().fmi2DeSerializeFMUstate(x.c(), std::ptr::null(), 0, &mut s) };
+                let st = unsafe { (x.api().deserialize_fmu_state)(x.c(), std::ptr::null(), 0, &mut s) };
                 x.h.drop_state(s);
                 st
             }),
@@ -1406,7 +1412,7 @@ fn cases() -> Vec<Case> {
             Run::Call(|x| {
                 let vr = [x.output()];
                 let mut v = [f64::from_bits(0x5555_5555_5555_5555)];
-                let st = unsafe { x.api().fmi2GetReal(x.c(), vr.as_ptr(), usize::MAX / 2, v.as_mut_ptr()) };
+                let st = unsafe { (x.api().get_real)(x.c(), vr.as_ptr(), usize::MAX / 2, v.as_mut_ptr()) };
                 assert_eq!(v[0].to_bits(), 0x5555_5555_5555_5555, "value written");
                 st
             }),
@@ -1422,7 +1428,7 @@ fn cases() -> Vec<Case> {
             Run::Call(|x| {
                 let before = x.inst.get_real(&[x.input()]).1;
                 let (vr, v) = ([x.input()], [0.5]);
-                let st = unsafe { x.api().fmi2SetReal(x.c(), vr.as_ptr(), usize::MAX / 2, v.as_ptr()) };
+                let st = unsafe { (x.api().set_real)(x.c(), vr.as_ptr(), usize::MAX / 2, v.as_ptr()) };
                 assert_eq!(before[0].to_bits(), x.inst.get_real(&[x.input()]).1[0].to_bits(), "value written");
                 st
             }),
@@ -1438,15 +1444,15 @@ fn cases() -> Vec<Case> {
                 let (c, n, vr) = (x.c(), usize::MAX / 2, [x.output()]);
                 let (mut i, mut s, cat) = ([0], [std::ptr::null::<c_char>()], [c"logEvents".as_ptr()]);
                 let st = [
-                    api.fmi2GetInteger(c, vr.as_ptr(), n, i.as_mut_ptr()),
-                    api.fmi2GetBoolean(c, vr.as_ptr(), n, i.as_mut_ptr()),
-                    api.fmi2GetString(c, vr.as_ptr(), n, s.as_mut_ptr()),
-                    api.fmi2SetInteger(c, vr.as_ptr(), n, i.as_ptr()),
-                    api.fmi2SetBoolean(c, vr.as_ptr(), n, i.as_ptr()),
-                    api.fmi2SetString(c, vr.as_ptr(), n, s.as_ptr()),
+                    (api.get_integer)(c, vr.as_ptr(), n, i.as_mut_ptr()),
+                    (api.get_boolean)(c, vr.as_ptr(), n, i.as_mut_ptr()),
+                    (api.get_string)(c, vr.as_ptr(), n, s.as_mut_ptr()),
+                    (api.set_integer)(c, vr.as_ptr(), n, i.as_ptr()),
+                    (api.set_boolean)(c, vr.as_ptr(), n, i.as_ptr()),
+                    (api.set_string)(c, vr.as_ptr(), n, s.as_ptr()),
                 ];
                 assert!(st.iter().all(|&s| s == ERROR), "{st:?}");
-                let sdl = api.fmi2SetDebugLogging(c, 1, n, cat.as_ptr());
+                let sdl = (api.set_debug_logging)(c, 1, n, cat.as_ptr());
                 assert_eq!(sdl, ERROR, "fmi2SetDebugLogging");
                 ERROR
             }),
@@ -1461,7 +1467,7 @@ fn cases() -> Vec<Case> {
             ),
             Run::Call(|x| {
                 let cat = [c"logEvents".as_ptr()];
-                unsafe { x.api().fmi2SetDebugLogging(x.c(), 1, usize::MAX / 16 + 1, cat.as_ptr()) }
+                unsafe { (x.api().set_debug_logging)(x.c(), 1, usize::MAX / 16 + 1, cat.as_ptr()) }
             }),
         ),
         c(
@@ -1474,7 +1480,7 @@ fn cases() -> Vec<Case> {
             ),
             Run::Call(|x| {
                 let mut s: FmuState = std::ptr::null_mut();
-                let st = unsafe { x.api().fmi2DeSerializeFMUstate(x.c(), x.h.bytes.as_ptr(), usize::MAX / 2, &mut s) };
+                let st = unsafe { (x.api().deserialize_fmu_state)(x.c(), x.h.bytes.as_ptr(), usize::MAX / 2, &mut s) };
                 assert!(s.is_null(), "a state was returned");
                 st
             }),
@@ -1490,7 +1496,7 @@ fn cases() -> Vec<Case> {
             Run::Call(|x| {
                 let mut s: FmuState = std::ptr::null_mut();
                 let n = usize::MAX / 2 + 1;
-                let st = unsafe { x.api().fmi2DeSerializeFMUstate(x.c(), x.h.bytes.as_ptr(), n, &mut s) };
+                let st = unsafe { (x.api().deserialize_fmu_state)(x.c(), x.h.bytes.as_ptr(), n, &mut s) };
                 assert!(s.is_null(), "a state was returned");
                 st
             }),
@@ -1503,7 +1509,7 @@ fn cases() -> Vec<Case> {
             ok(),
             Run::Call(|x| {
                 let mut b = vec![0 as c_char; x.n_bytes()];
-                let st = unsafe { x.api().fmi2SerializeFMUstate(x.c(), x.h.saved, b.as_mut_ptr(), usize::MAX / 2) };
+                let st = unsafe { (x.api().serialize_fmu_state)(x.c(), x.h.saved, b.as_mut_ptr(), usize::MAX / 2) };
                 assert!(b == x.h.bytes, "serialization into a buffer declared SIZE_MAX / 2 bytes long");
                 st
             }),
@@ -1518,7 +1524,7 @@ fn cases() -> Vec<Case> {
             ),
             Run::Call(|x| {
                 let mut b = vec![0x55 as c_char; x.n_bytes()];
-                let st = unsafe { x.api().fmi2SerializeFMUstate(x.c(), x.h.saved, b.as_mut_ptr(), usize::MAX) };
+                let st = unsafe { (x.api().serialize_fmu_state)(x.c(), x.h.saved, b.as_mut_ptr(), usize::MAX) };
                 assert!(b.iter().all(|&y| y == 0x55), "buffer written");
                 st
             }),
@@ -1533,7 +1539,7 @@ fn cases() -> Vec<Case> {
                 let (vr, dv, mut dz) = ([x.input()], [1.0], [0.0]);
                 let n = usize::MAX / 2;
                 unsafe {
-                    x.api().fmi2GetDirectionalDerivative(
+                    (x.api().get_directional_derivative)(
                         x.c(),
                         vr.as_ptr(),
                         n,
@@ -1555,7 +1561,7 @@ fn cases() -> Vec<Case> {
                 let vr = [x.output()];
                 let mut v = [0.0f64; 2];
                 let p = v.as_mut_ptr().cast::<u8>().wrapping_add(1).cast::<f64>();
-                let st = unsafe { x.api().fmi2GetReal(x.c(), vr.as_ptr(), 1, p) };
+                let st = unsafe { (x.api().get_real)(x.c(), vr.as_ptr(), 1, p) };
                 assert!(v.iter().all(|y| *y == 0.0), "value written");
                 st
             }),
@@ -1853,7 +1859,7 @@ fn cases() -> Vec<Case> {
             err("fmi2SetDebugLogging: categories[0] is not valid UTF-8"),
             Run::Call(|x| {
                 let p = [c"\xff".as_ptr()];
-                unsafe { x.api().fmi2SetDebugLogging(x.c(), 1, 1, p.as_ptr()) }
+                unsafe { (x.api().set_debug_logging)(x.c(), 1, 1, p.as_ptr()) }
             }),
         ),
         c(
@@ -1875,7 +1881,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2SetFMUstate(c, a state of the other FMU)",
             err("is a state of another FMU (GUID"),
-            Run::Call(|x| unsafe { x.api().fmi2SetFMUstate(x.c(), x.other.saved) }),
+            Run::Call(|x| unsafe { (x.api().set_fmu_state)(x.c(), x.other.saved) }),
         ),
         c(
             "state-other-fmu-free",
@@ -1885,7 +1891,7 @@ fn cases() -> Vec<Case> {
             err("fmi2FreeFMUstate: argument *FMUstate = "),
             Run::Call(|x| {
                 let mut s = x.other.saved;
-                let st = unsafe { x.api().fmi2FreeFMUstate(x.c(), &mut s) };
+                let st = unsafe { (x.api().free_fmu_state)(x.c(), &mut s) };
                 assert_eq!(s, x.other.saved, "the foreign state was touched");
                 st
             }),
@@ -1898,7 +1904,7 @@ fn cases() -> Vec<Case> {
             err("is a state of another FMU (GUID"),
             Run::Call(|x| {
                 let mut s = x.other.saved;
-                unsafe { x.api().fmi2GetFMUstate(x.c(), &mut s) }
+                unsafe { (x.api().get_fmu_state)(x.c(), &mut s) }
             }),
         ),
         c(
@@ -1907,7 +1913,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2SetFMUstate(c, c) (a component as a state)",
             err("is an fmi2Component, not an fmi2FMUstate"),
-            Run::Call(|x| unsafe { x.api().fmi2SetFMUstate(x.c(), x.c()) }),
+            Run::Call(|x| unsafe { (x.api().set_fmu_state)(x.c(), x.c()) }),
         ),
         c(
             "state-zeros",
@@ -1917,7 +1923,7 @@ fn cases() -> Vec<Case> {
             err("is not an FMU state of this FMU (magic 0x0000000000000000"),
             Run::Call(|x| {
                 let mut z = vec![0u64; 64];
-                unsafe { x.api().fmi2SetFMUstate(x.c(), z.as_mut_ptr().cast::<c_void>()) }
+                unsafe { (x.api().set_fmu_state)(x.c(), z.as_mut_ptr().cast::<c_void>()) }
             }),
         ),
         c(
@@ -1928,7 +1934,7 @@ fn cases() -> Vec<Case> {
             err("is not aligned like an FMU state of this FMU"),
             Run::Call(|x| {
                 let mut z = vec![0u64; 64];
-                unsafe { x.api().fmi2SetFMUstate(x.c(), z.as_mut_ptr().cast::<u8>().add(1).cast::<c_void>()) }
+                unsafe { (x.api().set_fmu_state)(x.c(), z.as_mut_ptr().cast::<u8>().add(1).cast::<c_void>()) }
             }),
         ),
         c(
@@ -1937,7 +1943,7 @@ fn cases() -> Vec<Case> {
             S,
             "fmi2SetFMUstate(c, a state saved in Error)",
             warn("fmi2SetFMUstate: restored a state that was saved in the Error state"),
-            Run::Call(|x| unsafe { x.api().fmi2SetFMUstate(x.c(), x.h.error_state) }),
+            Run::Call(|x| unsafe { (x.api().set_fmu_state)(x.c(), x.h.error_state) }),
         ),
         c(
             "state-error-size",
@@ -1947,7 +1953,7 @@ fn cases() -> Vec<Case> {
             err("fmi2SerializedFMUstateSize: argument FMUstate was saved in the Error state"),
             Run::Call(|x| {
                 let mut n = 0;
-                unsafe { x.api().fmi2SerializedFMUstateSize(x.c(), x.h.error_state, &mut n) }
+                unsafe { (x.api().serialized_fmu_state_size)(x.c(), x.h.error_state, &mut n) }
             }),
         ),
         c(
@@ -1958,7 +1964,7 @@ fn cases() -> Vec<Case> {
             err("fmi2SerializeFMUstate: argument FMUstate was saved in the Error state"),
             Run::Call(|x| {
                 let mut b = vec![0 as c_char; x.n_bytes()];
-                unsafe { x.api().fmi2SerializeFMUstate(x.c(), x.h.error_state, b.as_mut_ptr(), b.len()) }
+                unsafe { (x.api().serialize_fmu_state)(x.c(), x.h.error_state, b.as_mut_ptr(), b.len()) }
             }),
         ),
         c(
@@ -1998,7 +2004,7 @@ fn cases() -> Vec<Case> {
             ok(),
             Run::Call(|x| {
                 let mut s = x.h.temp_state();
-                let st = unsafe { x.api().fmi2DeSerializeFMUstate(x.c(), x.h.bytes.as_ptr(), x.n_bytes(), &mut s) };
+                let st = unsafe { (x.api().deserialize_fmu_state)(x.c(), x.h.bytes.as_ptr(), x.n_bytes(), &mut s) };
                 x.h.drop_state(s);
                 st
             }),
@@ -2011,7 +2017,7 @@ fn cases() -> Vec<Case> {
             ok(),
             Run::Call(|x| {
                 let mut s = x.h.temp_state();
-                let st = unsafe { x.api().fmi2GetFMUstate(x.c(), &mut s) };
+                let st = unsafe { (x.api().get_fmu_state)(x.c(), &mut s) };
                 x.h.drop_state(s);
                 st
             }),
@@ -2022,7 +2028,7 @@ fn cases() -> Vec<Case> {
             I,
             "fmi2SetFMUstate(c, s) into a fresh instance (never initialized)",
             ok(),
-            Run::Call(|x| unsafe { x.api().fmi2SetFMUstate(x.c(), x.h.saved) }),
+            Run::Call(|x| unsafe { (x.api().set_fmu_state)(x.c(), x.h.saved) }),
         ),
     ]
 }
@@ -2031,7 +2037,7 @@ fn cases() -> Vec<Case> {
 fn deserialize(x: &Ctx<'_, '_>, bytes: &[c_char]) -> u32 {
     let mut s: FmuState = std::ptr::null_mut();
     // SAFETY: `c` is live; `bytes` has `len` bytes; `s` is a valid out pointer.
-    let st = unsafe { x.api().fmi2DeSerializeFMUstate(x.c(), bytes.as_ptr(), bytes.len(), &mut s) };
+    let st = unsafe { (x.api().deserialize_fmu_state)(x.c(), bytes.as_ptr(), bytes.len(), &mut s) };
     x.h.drop_state(s);
     st
 }
@@ -2085,31 +2091,31 @@ fn functions() -> Vec<Function> {
         f("fmi2GetFMUstate", ALL, ok(), "(c, &s), s = NULL", |x| {
             let mut s: FmuState = std::ptr::null_mut();
             // SAFETY: `c` is live; `s` is a valid out pointer.
-            let st = unsafe { x.api().fmi2GetFMUstate(x.c(), &mut s) };
+            let st = unsafe { (x.api().get_fmu_state)(x.c(), &mut s) };
             x.h.drop_state(s);
             st
         }),
         f("fmi2SetFMUstate", ALL, ok(), "(c, s saved at t_K)", |x| unsafe {
-            x.api().fmi2SetFMUstate(x.c(), x.h.saved)
+            (x.api().set_fmu_state)(x.c(), x.h.saved)
         }),
         f("fmi2FreeFMUstate", ALL, ok(), "(c, &s), s a state", |x| {
             let mut s = x.h.temp_state();
             // SAFETY: `c` is live; `s` is a live state of this FMU.
-            let st = unsafe { x.api().fmi2FreeFMUstate(x.c(), &mut s) };
+            let st = unsafe { (x.api().free_fmu_state)(x.c(), &mut s) };
             x.h.drop_state(s);
             st
         }),
         f("fmi2SerializedFMUstateSize", ALL, ok(), "(c, s, &n)", |x| {
             let mut n = 0;
             // SAFETY: `c` is live; `saved` is a live state; `n` is writable.
-            let st = unsafe { x.api().fmi2SerializedFMUstateSize(x.c(), x.h.saved, &mut n) };
+            let st = unsafe { (x.api().serialized_fmu_state_size)(x.c(), x.h.saved, &mut n) };
             assert!(st != OK || n == x.n_bytes(), "size {n}");
             st
         }),
         f("fmi2SerializeFMUstate", ALL, ok(), "(c, s, buf, n)", |x| {
             let mut b = vec![0 as c_char; x.n_bytes()];
             // SAFETY: `c` is live; `saved` is a live state; `b` has `n` bytes.
-            let st = unsafe { x.api().fmi2SerializeFMUstate(x.c(), x.h.saved, b.as_mut_ptr(), b.len()) };
+            let st = unsafe { (x.api().serialize_fmu_state)(x.c(), x.h.saved, b.as_mut_ptr(), b.len()) };
             assert!(st != OK || b == x.h.bytes, "serialization differs");
             st
         }),
@@ -2123,7 +2129,7 @@ fn functions() -> Vec<Function> {
                 let (u, z, dv, mut dz) = ([x.input()], [x.output()], [1.0], [0.0]);
                 // SAFETY: `c` is live; every array has one element.
                 unsafe {
-                    x.api().fmi2GetDirectionalDerivative(
+                    (x.api().get_directional_derivative)(
                         x.c(),
                         z.as_ptr(),
                         1,
@@ -2143,7 +2149,7 @@ fn functions() -> Vec<Function> {
             |x| {
                 let (vr, order, v) = ([x.input()], [1], [0.0]);
                 // SAFETY: `c` is live; every array has one element.
-                unsafe { x.api().fmi2SetRealInputDerivatives(x.c(), vr.as_ptr(), 1, order.as_ptr(), v.as_ptr()) }
+                unsafe { (x.api().set_real_input_derivatives)(x.c(), vr.as_ptr(), 1, order.as_ptr(), v.as_ptr()) }
             },
         ),
         f(
@@ -2154,11 +2160,11 @@ fn functions() -> Vec<Function> {
             |x| {
                 let (vr, order, mut v) = ([x.output()], [1], [0.0]);
                 // SAFETY: `c` is live; every array has one element.
-                unsafe { x.api().fmi2GetRealOutputDerivatives(x.c(), vr.as_ptr(), 1, order.as_ptr(), v.as_mut_ptr()) }
+                unsafe { (x.api().get_real_output_derivatives)(x.c(), vr.as_ptr(), 1, order.as_ptr(), v.as_mut_ptr()) }
             },
         ),
         f("fmi2DoStep", "S", ok(), "(c, t_K, H, 1)", |x| x.inst.do_step(x.t(), x.step())),
-        f("fmi2CancelStep", "", ok(), "(c)", |x| unsafe { x.api().fmi2CancelStep(x.c()) }),
+        f("fmi2CancelStep", "", ok(), "(c)", |x| unsafe { (x.api().cancel_step)(x.c()) }),
         f(
             "fmi2GetStatus",
             "STE",
@@ -2167,7 +2173,7 @@ fn functions() -> Vec<Function> {
             |x| {
                 let mut s = 0;
                 // SAFETY: `c` is live; `s` is writable.
-                unsafe { x.api().fmi2GetStatus(x.c(), 0, &mut s) }
+                unsafe { (x.api().get_status)(x.c(), 0, &mut s) }
             },
         ),
         f("fmi2GetRealStatus", "STE", ok(), "(c, fmi2LastSuccessfulTime, &t)", |x| x.inst.last_successful_time().0),
@@ -2179,13 +2185,13 @@ fn functions() -> Vec<Function> {
             |x| {
                 let mut i = 0;
                 // SAFETY: `c` is live; `i` is writable.
-                unsafe { x.api().fmi2GetIntegerStatus(x.c(), 1, &mut i) }
+                unsafe { (x.api().get_integer_status)(x.c(), 1, &mut i) }
             },
         ),
         f("fmi2GetBooleanStatus", "STE", ok(), "(c, fmi2Terminated, &b)", |x| {
             let mut b = 7;
             // SAFETY: `c` is live; `b` is writable.
-            let st = unsafe { x.api().fmi2GetBooleanStatus(x.c(), 3, &mut b) };
+            let st = unsafe { (x.api().get_boolean_status)(x.c(), 3, &mut b) };
             assert!(st != OK || b == 0, "fmi2Terminated = {b}");
             st
         }),
@@ -2197,46 +2203,46 @@ fn functions() -> Vec<Function> {
             |x| {
                 let mut s: *const c_char = std::ptr::null();
                 // SAFETY: `c` is live; `s` is writable.
-                unsafe { x.api().fmi2GetStringStatus(x.c(), 1, &mut s) }
+                unsafe { (x.api().get_string_status)(x.c(), 1, &mut s) }
             },
         ),
-        f("fmi2EnterEventMode", ALL, me, "(c)", |x| unsafe { x.api().fmi2EnterEventMode(x.c()) }),
+        f("fmi2EnterEventMode", ALL, me, "(c)", |x| unsafe { (x.api().enter_event_mode)(x.c()) }),
         f("fmi2NewDiscreteStates", ALL, me, "(c, &info)", |x| {
             let mut e = sys::fmi2EventInfo::default();
             // SAFETY: `c` is live; `e` is writable.
-            unsafe { x.api().fmi2NewDiscreteStates(x.c(), &mut e) }
+            unsafe { (x.api().new_discrete_states)(x.c(), &mut e) }
         }),
-        f("fmi2EnterContinuousTimeMode", ALL, me, "(c)", |x| unsafe { x.api().fmi2EnterContinuousTimeMode(x.c()) }),
+        f("fmi2EnterContinuousTimeMode", ALL, me, "(c)", |x| unsafe { (x.api().enter_continuous_time_mode)(x.c()) }),
         f("fmi2CompletedIntegratorStep", ALL, me, "(c, 1, &a, &b)", |x| {
             let (mut a, mut b) = (0, 0);
             // SAFETY: `c` is live; the out pointers are writable.
-            unsafe { x.api().fmi2CompletedIntegratorStep(x.c(), 1, &mut a, &mut b) }
+            unsafe { (x.api().completed_integrator_step)(x.c(), 1, &mut a, &mut b) }
         }),
-        f("fmi2SetTime", ALL, me, "(c, 0.5)", |x| unsafe { x.api().fmi2SetTime(x.c(), 0.5) }),
+        f("fmi2SetTime", ALL, me, "(c, 0.5)", |x| unsafe { (x.api().set_time)(x.c(), 0.5) }),
         f("fmi2SetContinuousStates", ALL, me, "(c, x, 17)", |x| {
             let v = [0.0; 17];
             // SAFETY: `c` is live; `v` has 17 elements.
-            unsafe { x.api().fmi2SetContinuousStates(x.c(), v.as_ptr(), 17) }
+            unsafe { (x.api().set_continuous_states)(x.c(), v.as_ptr(), 17) }
         }),
         f("fmi2GetDerivatives", ALL, me, "(c, dx, 17)", |x| {
             let mut v = [0.0; 17];
             // SAFETY: `c` is live; `v` has 17 elements.
-            unsafe { x.api().fmi2GetDerivatives(x.c(), v.as_mut_ptr(), 17) }
+            unsafe { (x.api().get_derivatives)(x.c(), v.as_mut_ptr(), 17) }
         }),
         f("fmi2GetEventIndicators", ALL, me, "(c, z, 0)", |x| {
             let mut v = [0.0; 1];
             // SAFETY: `c` is live.
-            unsafe { x.api().fmi2GetEventIndicators(x.c(), v.as_mut_ptr(), 0) }
+            unsafe { (x.api().get_event_indicators)(x.c(), v.as_mut_ptr(), 0) }
         }),
         f("fmi2GetContinuousStates", ALL, me, "(c, x, 17)", |x| {
             let mut v = [0.0; 17];
             // SAFETY: `c` is live; `v` has 17 elements.
-            unsafe { x.api().fmi2GetContinuousStates(x.c(), v.as_mut_ptr(), 17) }
+            unsafe { (x.api().get_continuous_states)(x.c(), v.as_mut_ptr(), 17) }
         }),
         f("fmi2GetNominalsOfContinuousStates", ALL, me, "(c, x, 17)", |x| {
             let mut v = [0.0; 17];
             // SAFETY: `c` is live; `v` has 17 elements.
-            unsafe { x.api().fmi2GetNominalsOfContinuousStates(x.c(), v.as_mut_ptr(), 17) }
+            unsafe { (x.api().get_nominals_of_continuous_states)(x.c(), v.as_mut_ptr(), 17) }
         }),
     ]
 }
@@ -2404,8 +2410,8 @@ fn terminate_and_free_after_instantiate(h: &Harness<'_>, _other: &Harness<'_>, c
 fn version_and_platform(h: &Harness<'_>, _other: &Harness<'_>, _case: &Case) {
     // SAFETY: both return static strings.
     unsafe {
-        assert!(CStr::from_ptr(h.api().fmi2GetVersion()) == c"2.0");
-        assert!(CStr::from_ptr(h.api().fmi2GetTypesPlatform()) == c"default");
+        assert!(CStr::from_ptr((h.api().get_version)()) == c"2.0");
+        assert!(CStr::from_ptr((h.api().get_types_platform)()) == c"default");
     }
     h.tally.calls.set(h.tally.calls.get() + 2);
 }
@@ -2427,49 +2433,49 @@ fn null_component(h: &Harness<'_>, _other: &Harness<'_>, _case: &Case) {
     // other pointers are valid anyway.
     let statuses = unsafe {
         [
-            ("fmi2SetDebugLogging", api.fmi2SetDebugLogging(n, 1, 0, std::ptr::null())),
-            ("fmi2SetupExperiment", api.fmi2SetupExperiment(n, 0, 0.0, 0.0, 0, 0.0)),
-            ("fmi2EnterInitializationMode", api.fmi2EnterInitializationMode(n)),
-            ("fmi2ExitInitializationMode", api.fmi2ExitInitializationMode(n)),
-            ("fmi2Terminate", api.fmi2Terminate(n)),
-            ("fmi2Reset", api.fmi2Reset(n)),
-            ("fmi2GetReal", api.fmi2GetReal(n, vr.as_ptr(), 1, vp)),
-            ("fmi2GetInteger", api.fmi2GetInteger(n, vr.as_ptr(), 1, ip)),
-            ("fmi2GetBoolean", api.fmi2GetBoolean(n, vr.as_ptr(), 1, ip)),
-            ("fmi2GetString", api.fmi2GetString(n, vr.as_ptr(), 1, s.as_mut_ptr())),
-            ("fmi2SetReal", api.fmi2SetReal(n, vr.as_ptr(), 1, vp)),
-            ("fmi2SetInteger", api.fmi2SetInteger(n, vr.as_ptr(), 1, ip)),
-            ("fmi2SetBoolean", api.fmi2SetBoolean(n, vr.as_ptr(), 1, ip)),
-            ("fmi2SetString", api.fmi2SetString(n, vr.as_ptr(), 1, s.as_ptr())),
-            ("fmi2GetFMUstate", api.fmi2GetFMUstate(n, &mut state)),
-            ("fmi2SetFMUstate", api.fmi2SetFMUstate(n, h.saved)),
-            ("fmi2FreeFMUstate", api.fmi2FreeFMUstate(n, &mut state)),
-            ("fmi2SerializedFMUstateSize", api.fmi2SerializedFMUstateSize(n, h.saved, &mut size)),
-            ("fmi2SerializeFMUstate", api.fmi2SerializeFMUstate(n, h.saved, bytes.as_mut_ptr(), 8)),
-            ("fmi2DeSerializeFMUstate", api.fmi2DeSerializeFMUstate(n, h.bytes.as_ptr(), h.bytes.len(), &mut state)),
+            ("fmi2SetDebugLogging", (api.set_debug_logging)(n, 1, 0, std::ptr::null())),
+            ("fmi2SetupExperiment", (api.setup_experiment)(n, 0, 0.0, 0.0, 0, 0.0)),
+            ("fmi2EnterInitializationMode", (api.enter_initialization_mode)(n)),
+            ("fmi2ExitInitializationMode", (api.exit_initialization_mode)(n)),
+            ("fmi2Terminate", (api.terminate)(n)),
+            ("fmi2Reset", (api.reset)(n)),
+            ("fmi2GetReal", (api.get_real)(n, vr.as_ptr(), 1, vp)),
+            ("fmi2GetInteger", (api.get_integer)(n, vr.as_ptr(), 1, ip)),
+            ("fmi2GetBoolean", (api.get_boolean)(n, vr.as_ptr(), 1, ip)),
+            ("fmi2GetString", (api.get_string)(n, vr.as_ptr(), 1, s.as_mut_ptr())),
+            ("fmi2SetReal", (api.set_real)(n, vr.as_ptr(), 1, vp)),
+            ("fmi2SetInteger", (api.set_integer)(n, vr.as_ptr(), 1, ip)),
+            ("fmi2SetBoolean", (api.set_boolean)(n, vr.as_ptr(), 1, ip)),
+            ("fmi2SetString", (api.set_string)(n, vr.as_ptr(), 1, s.as_ptr())),
+            ("fmi2GetFMUstate", (api.get_fmu_state)(n, &mut state)),
+            ("fmi2SetFMUstate", (api.set_fmu_state)(n, h.saved)),
+            ("fmi2FreeFMUstate", (api.free_fmu_state)(n, &mut state)),
+            ("fmi2SerializedFMUstateSize", (api.serialized_fmu_state_size)(n, h.saved, &mut size)),
+            ("fmi2SerializeFMUstate", (api.serialize_fmu_state)(n, h.saved, bytes.as_mut_ptr(), 8)),
+            ("fmi2DeSerializeFMUstate", (api.deserialize_fmu_state)(n, h.bytes.as_ptr(), h.bytes.len(), &mut state)),
             (
                 "fmi2GetDirectionalDerivative",
-                api.fmi2GetDirectionalDerivative(n, vr.as_ptr(), 1, vr.as_ptr(), 1, vp, vp),
+                (api.get_directional_derivative)(n, vr.as_ptr(), 1, vr.as_ptr(), 1, vp, vp),
             ),
-            ("fmi2SetRealInputDerivatives", api.fmi2SetRealInputDerivatives(n, vr.as_ptr(), 1, ip, vp)),
-            ("fmi2GetRealOutputDerivatives", api.fmi2GetRealOutputDerivatives(n, vr.as_ptr(), 1, ip, vp)),
-            ("fmi2DoStep", api.fmi2DoStep(n, 0.0, 0.01, 1)),
-            ("fmi2CancelStep", api.fmi2CancelStep(n)),
-            ("fmi2GetStatus", api.fmi2GetStatus(n, 0, &mut status)),
-            ("fmi2GetRealStatus", api.fmi2GetRealStatus(n, 2, vp)),
-            ("fmi2GetIntegerStatus", api.fmi2GetIntegerStatus(n, 1, ip)),
-            ("fmi2GetBooleanStatus", api.fmi2GetBooleanStatus(n, 3, ip)),
-            ("fmi2GetStringStatus", api.fmi2GetStringStatus(n, 1, s.as_mut_ptr())),
-            ("fmi2EnterEventMode", api.fmi2EnterEventMode(n)),
-            ("fmi2NewDiscreteStates", api.fmi2NewDiscreteStates(n, &mut ev)),
-            ("fmi2EnterContinuousTimeMode", api.fmi2EnterContinuousTimeMode(n)),
-            ("fmi2CompletedIntegratorStep", api.fmi2CompletedIntegratorStep(n, 1, ip, ip.add(1))),
-            ("fmi2SetTime", api.fmi2SetTime(n, 0.0)),
-            ("fmi2SetContinuousStates", api.fmi2SetContinuousStates(n, vp, 17)),
-            ("fmi2GetDerivatives", api.fmi2GetDerivatives(n, vp, 17)),
-            ("fmi2GetEventIndicators", api.fmi2GetEventIndicators(n, vp, 0)),
-            ("fmi2GetContinuousStates", api.fmi2GetContinuousStates(n, vp, 17)),
-            ("fmi2GetNominalsOfContinuousStates", api.fmi2GetNominalsOfContinuousStates(n, vp, 17)),
+            ("fmi2SetRealInputDerivatives", (api.set_real_input_derivatives)(n, vr.as_ptr(), 1, ip, vp)),
+            ("fmi2GetRealOutputDerivatives", (api.get_real_output_derivatives)(n, vr.as_ptr(), 1, ip, vp)),
+            ("fmi2DoStep", (api.do_step)(n, 0.0, 0.01, 1)),
+            ("fmi2CancelStep", (api.cancel_step)(n)),
+            ("fmi2GetStatus", (api.get_status)(n, 0, &mut status)),
+            ("fmi2GetRealStatus", (api.get_real_status)(n, 2, vp)),
+            ("fmi2GetIntegerStatus", (api.get_integer_status)(n, 1, ip)),
+            ("fmi2GetBooleanStatus", (api.get_boolean_status)(n, 3, ip)),
+            ("fmi2GetStringStatus", (api.get_string_status)(n, 1, s.as_mut_ptr())),
+            ("fmi2EnterEventMode", (api.enter_event_mode)(n)),
+            ("fmi2NewDiscreteStates", (api.new_discrete_states)(n, &mut ev)),
+            ("fmi2EnterContinuousTimeMode", (api.enter_continuous_time_mode)(n)),
+            ("fmi2CompletedIntegratorStep", (api.completed_integrator_step)(n, 1, ip, ip.add(1))),
+            ("fmi2SetTime", (api.set_time)(n, 0.0)),
+            ("fmi2SetContinuousStates", (api.set_continuous_states)(n, vp, 17)),
+            ("fmi2GetDerivatives", (api.get_derivatives)(n, vp, 17)),
+            ("fmi2GetEventIndicators", (api.get_event_indicators)(n, vp, 0)),
+            ("fmi2GetContinuousStates", (api.get_continuous_states)(n, vp, 17)),
+            ("fmi2GetNominalsOfContinuousStates", (api.get_nominals_of_continuous_states)(n, vp, 17)),
         ]
     };
     for (function, st) in statuses {
@@ -2479,7 +2485,7 @@ fn null_component(h: &Harness<'_>, _other: &Harness<'_>, _case: &Case) {
     }
     assert!(state.is_null(), "a state came back from a NULL component");
     // SAFETY: defined to do nothing.
-    unsafe { api.fmi2FreeInstance(n) };
+    unsafe { (api.free_instance)(n) };
     bump(&h.tally.calls);
 }
 
@@ -2487,16 +2493,16 @@ fn model_exchange_with_null_pointers(h: &Harness<'_>, other: &Harness<'_>, case:
     type MeCall = (&'static str, fn(&Ctx<'_, '_>) -> u32);
     // SAFETY (all): `c` is live; the FMU must refuse before it looks at any pointer.
     let calls: [MeCall; 7] = [
-        ("fmi2NewDiscreteStates", |x| unsafe { x.api().fmi2NewDiscreteStates(x.c(), std::ptr::null_mut()) }),
+        ("fmi2NewDiscreteStates", |x| unsafe { (x.api().new_discrete_states)(x.c(), std::ptr::null_mut()) }),
         ("fmi2CompletedIntegratorStep", |x| unsafe {
-            x.api().fmi2CompletedIntegratorStep(x.c(), 1, std::ptr::null_mut(), std::ptr::null_mut())
+            (x.api().completed_integrator_step)(x.c(), 1, std::ptr::null_mut(), std::ptr::null_mut())
         }),
-        ("fmi2SetContinuousStates", |x| unsafe { x.api().fmi2SetContinuousStates(x.c(), std::ptr::null(), 17) }),
-        ("fmi2GetDerivatives", |x| unsafe { x.api().fmi2GetDerivatives(x.c(), std::ptr::null_mut(), 17) }),
-        ("fmi2GetEventIndicators", |x| unsafe { x.api().fmi2GetEventIndicators(x.c(), std::ptr::null_mut(), 17) }),
-        ("fmi2GetContinuousStates", |x| unsafe { x.api().fmi2GetContinuousStates(x.c(), std::ptr::null_mut(), 17) }),
+        ("fmi2SetContinuousStates", |x| unsafe { (x.api().set_continuous_states)(x.c(), std::ptr::null(), 17) }),
+        ("fmi2GetDerivatives", |x| unsafe { (x.api().get_derivatives)(x.c(), std::ptr::null_mut(), 17) }),
+        ("fmi2GetEventIndicators", |x| unsafe { (x.api().get_event_indicators)(x.c(), std::ptr::null_mut(), 17) }),
+        ("fmi2GetContinuousStates", |x| unsafe { (x.api().get_continuous_states)(x.c(), std::ptr::null_mut(), 17) }),
         ("fmi2GetNominalsOfContinuousStates", |x| unsafe {
-            x.api().fmi2GetNominalsOfContinuousStates(x.c(), std::ptr::null_mut(), 17)
+            (x.api().get_nominals_of_continuous_states)(x.c(), std::ptr::null_mut(), 17)
         }),
     ];
     for (function, call) in calls {
@@ -2945,24 +2951,24 @@ fn status_queries() -> [StatusQuery; 5] {
     [
         ("fmi2GetStatus", |x, k| {
             let mut v = 77u32;
-            (unsafe { x.api().fmi2GetStatus(x.c(), k, &mut v) }, v == 77)
+            (unsafe { (x.api().get_status)(x.c(), k, &mut v) }, v == 77)
         }),
         ("fmi2GetRealStatus", |x, k| {
             let mut v = -7.5;
-            (unsafe { x.api().fmi2GetRealStatus(x.c(), k, &mut v) }, v == -7.5)
+            (unsafe { (x.api().get_real_status)(x.c(), k, &mut v) }, v == -7.5)
         }),
         ("fmi2GetIntegerStatus", |x, k| {
             let mut v = 77;
-            (unsafe { x.api().fmi2GetIntegerStatus(x.c(), k, &mut v) }, v == 77)
+            (unsafe { (x.api().get_integer_status)(x.c(), k, &mut v) }, v == 77)
         }),
         ("fmi2GetBooleanStatus", |x, k| {
             let mut v = 77;
-            (unsafe { x.api().fmi2GetBooleanStatus(x.c(), k, &mut v) }, v == 77)
+            (unsafe { (x.api().get_boolean_status)(x.c(), k, &mut v) }, v == 77)
         }),
         ("fmi2GetStringStatus", |x, k| {
             let mut v: *const c_char = c"untouched".as_ptr();
             let before = v;
-            (unsafe { x.api().fmi2GetStringStatus(x.c(), k, &mut v) }, v == before)
+            (unsafe { (x.api().get_string_status)(x.c(), k, &mut v) }, v == before)
         }),
     ]
 }

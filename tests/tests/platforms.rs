@@ -122,7 +122,7 @@ fn loop_args(plant: &Side, controller: &Side, side_args: impl Fn(&Side) -> Vec<S
 
 /// The unzipped FMU's folder.
 fn unzipped(s: &Side) -> PathBuf {
-    fmi::traits::FmiImport::archive_path(&s.fmu.import).to_path_buf()
+    s.fmu.dir.clone()
 }
 
 /// The master's run (`what` names it in messages) must succeed and print, row for row,

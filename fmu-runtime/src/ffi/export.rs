@@ -409,15 +409,55 @@ macro_rules! export_fmi2 {
                 unsafe { model_exchange_only::<M>(c, "fmi2GetNominalsOfContinuousStates") }
             }
 
-            // The exports have the standard's function types (the aliases above).
-            const _: [fmi2InstantiateTYPE; 1] = [fmi2Instantiate];
-            const _: [fmi2FreeInstanceTYPE; 1] = [fmi2FreeInstance];
-            const _: [fmi2SetupExperimentTYPE; 1] = [fmi2SetupExperiment];
-            const _: [fmi2EnterInitializationModeTYPE; 4] =
-                [fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2Terminate, fmi2Reset];
-            const _: [fmi2GetRealTYPE; 1] = [fmi2GetReal];
-            const _: [fmi2SetRealTYPE; 1] = [fmi2SetReal];
-            const _: [fmi2DoStepTYPE; 1] = [fmi2DoStep];
+            /// This model's functions as the standard's function table, for masters in the
+            /// same process (tests, fuzz targets). Building it makes the compiler check
+            /// every export against its `fmi2…TYPE`.
+            pub const FUNCTIONS: Functions = Functions {
+                get_types_platform: fmi2GetTypesPlatform,
+                get_version: fmi2GetVersion,
+                set_debug_logging: fmi2SetDebugLogging,
+                instantiate: fmi2Instantiate,
+                free_instance: fmi2FreeInstance,
+                setup_experiment: fmi2SetupExperiment,
+                enter_initialization_mode: fmi2EnterInitializationMode,
+                exit_initialization_mode: fmi2ExitInitializationMode,
+                terminate: fmi2Terminate,
+                reset: fmi2Reset,
+                get_real: fmi2GetReal,
+                get_integer: fmi2GetInteger,
+                get_boolean: fmi2GetBoolean,
+                get_string: fmi2GetString,
+                set_real: fmi2SetReal,
+                set_integer: fmi2SetInteger,
+                set_boolean: fmi2SetBoolean,
+                set_string: fmi2SetString,
+                get_fmu_state: fmi2GetFMUstate,
+                set_fmu_state: fmi2SetFMUstate,
+                free_fmu_state: fmi2FreeFMUstate,
+                serialized_fmu_state_size: fmi2SerializedFMUstateSize,
+                serialize_fmu_state: fmi2SerializeFMUstate,
+                deserialize_fmu_state: fmi2DeSerializeFMUstate,
+                get_directional_derivative: fmi2GetDirectionalDerivative,
+                enter_event_mode: fmi2EnterEventMode,
+                new_discrete_states: fmi2NewDiscreteStates,
+                enter_continuous_time_mode: fmi2EnterContinuousTimeMode,
+                completed_integrator_step: fmi2CompletedIntegratorStep,
+                set_time: fmi2SetTime,
+                set_continuous_states: fmi2SetContinuousStates,
+                get_derivatives: fmi2GetDerivatives,
+                get_event_indicators: fmi2GetEventIndicators,
+                get_continuous_states: fmi2GetContinuousStates,
+                get_nominals_of_continuous_states: fmi2GetNominalsOfContinuousStates,
+                set_real_input_derivatives: fmi2SetRealInputDerivatives,
+                get_real_output_derivatives: fmi2GetRealOutputDerivatives,
+                do_step: fmi2DoStep,
+                cancel_step: fmi2CancelStep,
+                get_status: fmi2GetStatus,
+                get_real_status: fmi2GetRealStatus,
+                get_integer_status: fmi2GetIntegerStatus,
+                get_boolean_status: fmi2GetBooleanStatus,
+                get_string_status: fmi2GetStringStatus,
+            };
         }
     };
 }

@@ -14,12 +14,11 @@
 //! cargo run --release -p fmu-host --bin closed_loop_c_abi -- [--seconds 5] [--step 0.001] [--cycles 1000] [--state-cycles 1000]
 //! ```
 
-use std::ffi::{CString, c_char};
+use std::ffi::CString;
 use std::process::ExitCode;
 
-use fmi::fmi2::binding as sys;
 use fmu_host::closed_loop::{self, LoopSpec, Side};
-use fmu_host::raw::{ERROR, InstantiateArgs, OK, RawInstance, status_name};
+use fmu_host::raw::{ERROR, InstantiateArgs, OK, RawInstance, fmi2FMUstate, status_name};
 use fmu_host::recording::{self, LogSink};
 use fmu_host::sim::time_at;
 
@@ -102,46 +101,40 @@ fn instantiate_cycle(side: &Side, i: usize) -> Result<(), String> {
 
 /// `n` FMU state cycles on one instance in StepComplete.
 fn state_cycles(side: &Side, n: usize) -> Result<(), String> {
-    let api = &side.fmu.api;
     let h = 0.001;
     let inst = side.fmu.instantiate("states", false);
     inst.initialize(None);
     check(inst.do_step(0.0, h), OK, "first step")?;
     let outputs = side.md.real_outputs();
-    let c = inst.c;
     for i in 0..n {
         let t = time_at(0.0, h, i + 1);
-        let mut saved: sys::fmi2FMUstate = std::ptr::null_mut();
-        let mut copy: sys::fmi2FMUstate = std::ptr::null_mut();
+        let mut saved: fmi2FMUstate = std::ptr::null_mut();
+        let mut copy: fmi2FMUstate = std::ptr::null_mut();
         let mut size = 0usize;
-        // SAFETY: `c` is live; every pointer is valid for what is passed with it; the
-        // states are live until freed at the end of the cycle.
-        unsafe {
-            check(api.fmi2GetFMUstate(c, &mut saved), OK, "fmi2GetFMUstate")?;
-            check(api.fmi2SerializedFMUstateSize(c, saved, &mut size), OK, "fmi2SerializedFMUstateSize")?;
-            let mut bytes = vec![0 as c_char; size];
-            check(api.fmi2SerializeFMUstate(c, saved, bytes.as_mut_ptr(), size), OK, "fmi2SerializeFMUstate")?;
-            check(api.fmi2DeSerializeFMUstate(c, bytes.as_ptr(), size, &mut copy), OK, "fmi2DeSerializeFMUstate")?;
-            let before = inst.get_real(&outputs).1;
-            check(inst.do_step(t, h), OK, "step")?;
-            check(api.fmi2SetFMUstate(c, copy), OK, "fmi2SetFMUstate")?;
-            let restored = inst.get_real(&outputs).1;
-            if before.iter().zip(&restored).any(|(a, b)| a.to_bits() != b.to_bits()) {
-                return Err(format!("cycle {i}: the restored outputs differ"));
-            }
-            check(inst.do_step(t, h), OK, "step after restore")?;
-            check(api.fmi2GetFMUstate(c, &mut saved), OK, "fmi2GetFMUstate into a state")?;
-            if i % 10 == 0 {
-                // Also a corrupted copy: refused, nothing allocated.
-                let mut bad: sys::fmi2FMUstate = std::ptr::null_mut();
-                bytes[size / 2] ^= 1;
-                check(api.fmi2DeSerializeFMUstate(c, bytes.as_ptr(), size, &mut bad), ERROR, "corrupt copy")?;
-                let _ = inst.take_log();
-                check(api.fmi2SetFMUstate(c, saved), OK, "fmi2SetFMUstate after an error")?;
-            }
-            check(api.fmi2FreeFMUstate(c, &mut saved), OK, "fmi2FreeFMUstate")?;
-            check(api.fmi2FreeFMUstate(c, &mut copy), OK, "fmi2FreeFMUstate")?;
+        check(inst.get_fmu_state(Some(&mut saved)), OK, "fmi2GetFMUstate")?;
+        check(inst.serialized_fmu_state_size(saved, Some(&mut size)), OK, "fmi2SerializedFMUstateSize")?;
+        let mut bytes = vec![0u8; size];
+        check(inst.serialize_fmu_state(saved, Some(&mut bytes), size), OK, "fmi2SerializeFMUstate")?;
+        check(inst.deserialize_fmu_state(&bytes, Some(&mut copy)), OK, "fmi2DeSerializeFMUstate")?;
+        let before = inst.get_real(&outputs).1;
+        check(inst.do_step(t, h), OK, "step")?;
+        check(inst.set_fmu_state(copy), OK, "fmi2SetFMUstate")?;
+        let restored = inst.get_real(&outputs).1;
+        if before.iter().zip(&restored).any(|(a, b)| a.to_bits() != b.to_bits()) {
+            return Err(format!("cycle {i}: the restored outputs differ"));
         }
+        check(inst.do_step(t, h), OK, "step after restore")?;
+        check(inst.get_fmu_state(Some(&mut saved)), OK, "fmi2GetFMUstate into a state")?;
+        if i % 10 == 0 {
+            // Also a corrupted copy: refused, nothing allocated.
+            let mut bad: fmi2FMUstate = std::ptr::null_mut();
+            bytes[size / 2] ^= 1;
+            check(inst.deserialize_fmu_state(&bytes, Some(&mut bad)), ERROR, "corrupt copy")?;
+            let _ = inst.take_log();
+            check(inst.set_fmu_state(saved), OK, "fmi2SetFMUstate after an error")?;
+        }
+        check(inst.free_fmu_state(Some(&mut saved)), OK, "fmi2FreeFMUstate")?;
+        check(inst.free_fmu_state(Some(&mut copy)), OK, "fmi2FreeFMUstate")?;
     }
     let _ = inst.free();
     Ok(())

@@ -9,8 +9,10 @@ fn main() {
     let m = match mode {
         "native" => fmu_host::native::ClosedLoop::new().run(n, fmu_host::wiring::H),
         "c_abi" => {
-            let pair = fmu_host::capi::Pair::load(&fmu_host::paths::fmu_dir()).unwrap_or_else(|e| panic!("{e}"));
-            fmu_host::capi::ClosedLoop::new(&pair, n as f64 * fmu_host::wiring::H).run(n, fmu_host::wiring::H)
+            let (plant, controller) =
+                fmu_host::closed_loop::Side::pair_in(&fmu_host::paths::fmu_dir()).unwrap_or_else(|e| panic!("{e}"));
+            fmu_host::closed_loop::ClosedLoop::case1(&plant, &controller, n as f64 * fmu_host::wiring::H)
+                .run(n, fmu_host::wiring::H)
         }
         other => {
             eprintln!("usage: profile-loop native|c_abi [steps] (got {other:?})");

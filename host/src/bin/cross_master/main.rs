@@ -14,8 +14,8 @@
 //! see `master::TimeGrid`); the default is `t_i = i * h` in floating point.
 //!
 //! An independent witness on purpose: its loops are written against the `fmi` crate (rust-fmi)
-//! and share no code with the closed loops of this crate ([`fmu_host::capi::ClosedLoop`],
-//! [`fmu_host::closed_loop`], [`fmu_host::native::ClosedLoop`]), so that a mistake in those
+//! and share no code with the closed loops of this crate ([`fmu_host::closed_loop::ClosedLoop`],
+//! [`fmu_host::native::ClosedLoop`]), so that a mistake in those
 //! cannot hide in both sides of the cross-tool comparison. Keep it separate.
 
 #[allow(dead_code)] // shared with host/tests/cross_master.rs, which uses the rest
