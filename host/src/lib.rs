@@ -12,7 +12,11 @@
 //!   its [`table::Functions`] resolved, and the Case 1 closed loop through them
 //!   ([`capi::ClosedLoop`]);
 //! - [`native`]: the same model code called directly (`physics::advance`, `law::advance`,
-//!   `law::outputs`), without FMI, and the same closed loop ([`native::ClosedLoop`]);
+//!   `law::outputs`), without FMI, and the same closed loop ([`native::ClosedLoop`]; a run
+//!   of given parameters sample by sample, [`native::run_recorded`]);
+//! - [`metrics`]: the metrics of a native closed-loop run ([`metrics::Metrics`],
+//!   [`metrics::run_metrics`]; definitions in docs/GAINS.md), the one Rust metrics module,
+//!   used by `study`;
 //! - [`sim`]: import through the `fmi` crate, value references by name, and a fixed-step
 //!   co-simulation loop;
 //! - [`raw`]: the C ABI through `libloading`, for the calls the `fmi` crate cannot make;
@@ -37,6 +41,7 @@ pub mod capi;
 pub mod closed_loop;
 pub mod fmu_state;
 pub mod md;
+pub mod metrics;
 pub mod native;
 pub mod paths;
 pub mod raw;

@@ -1,6 +1,10 @@
 //! The same model code as the FMUs, called directly: `physics::advance` for the plant,
 //! `law::advance` and `law::outputs` for the controller, with the parameters the FMUs
 //! read from their start values (the paper's Case 1). No FMI, no value table.
+//!
+//! [`run_recorded`] runs the closed loop of given parameter sets and hands every
+//! communication point ([`Sample`]) to a recorder: the runs of the `study` tool and of
+//! [`crate::metrics`].
 
 use auv_cmg_plant::model as pm;
 use auv_cmg_plant::physics::{self, Inputs, NX, Params as PlantParams};
@@ -107,4 +111,59 @@ impl Default for ClosedLoop {
     fn default() -> Self {
         Self::new()
     }
+}
+
+/// One communication point of the closed loop, as the master sees it after the exchange.
+pub struct Sample<'a> {
+    /// time, s (the FMUs' time after the step: `t_i + h`)
+    pub t: f64,
+    /// the plant's state
+    pub x: &'a [f64; NX],
+    /// the controller's outputs
+    pub o: &'a law::Outputs,
+    /// the plant's outputs
+    pub po: &'a physics::Outputs,
+}
+
+/// The plant's initial state as its FMU builds it from the `*_0` start values
+/// (eta1 = 0, q = [0, 0, 0, 1], nu1 = nu2 = 0, delta = 0).
+fn plant_initial() -> [f64; NX] {
+    let mut x = [0.0; NX];
+    x[physics::I_QUAT + 3] = 1.0;
+    x
+}
+
+/// Runs the closed loop of `pp` and `pc` (plant input `tau_u` = 2 N, the plant's initial
+/// state from its `*_0` start values) from 0 to `n = round(stop / step)` steps, calling
+/// `rec` at every communication point (including t = 0 and the end). Returns false if a
+/// state went non-finite (the run stops there, as the FMU would report an error). The loop
+/// is [`ClosedLoop`], the one native closed loop of the host crate; the controller's
+/// outputs at t = 0 are those `ClosedLoop::from_parts` applied.
+pub fn run_recorded(
+    pp: &PlantParams,
+    pc: &CtrlParams,
+    stop: f64,
+    step: f64,
+    h_max: f64,
+    mut rec: impl FnMut(&Sample),
+) -> bool {
+    let n = (stop / step).round() as usize;
+    let u = Inputs { tau_u: 2.0, ..Inputs::default() };
+    let mut cl = ClosedLoop::from_parts(*pp, u, h_max, plant_initial(), *pc);
+    let mut o = law::outputs(pc, 0.0, &cl.z, &cl.m);
+    let mut t_out = 0.0;
+    for i in 0..=n {
+        let po = physics::outputs(pp, t_out, &cl.x, &cl.u);
+        rec(&Sample { t: t_out, x: &cl.x, o: &o, po: &po });
+        if i == n {
+            break;
+        }
+        let t = i as f64 * step; // the master's currentCommunicationPoint
+        o = cl.step_outputs(i, step);
+        if !cl.x.iter().chain(cl.z.iter()).all(|v| v.is_finite()) {
+            return false;
+        }
+        t_out = t + step; // the FMUs' time after the step
+    }
+    true
 }

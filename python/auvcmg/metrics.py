@@ -1,4 +1,4 @@
-"""The run metrics of the Python side, in one module (the Rust side has its own):
+"""The run metrics of the Python side, in one module (the Rust side's are `fmu_host::metrics`):
 
 - the figures of the claims table (`claims_metrics`, docs/CLAIMS.md, auvcmg.claims);
 - the chattering figures (`chatter_metrics`), for the claims and the campaign;
