@@ -16,7 +16,11 @@
 //!   with parameters, hooks and recording, for the memory, concurrency, platform and fault
 //!   checks;
 //! - [`native`]: the same model code called directly (`physics::advance`, `law::advance`,
-//!   `law::outputs`), without FMI, and the same closed loop ([`native::ClosedLoop`]);
+//!   `law::outputs`), without FMI, and the same closed loop ([`native::ClosedLoop`]; a run
+//!   of given parameters sample by sample, [`native::run_recorded`]);
+//! - [`metrics`]: the metrics of a native closed-loop run ([`metrics::Metrics`],
+//!   [`metrics::run_metrics`]; definitions in docs/GAINS.md), the one Rust metrics module,
+//!   used by `study`;
 //! - [`sim`]: import through the `fmi` crate, value references by name, and a fixed-step
 //!   co-simulation loop (a second, independent import for the lifecycle tests);
 //! - [`recording`]: a recording `fmi2CallbackLogger` (C, see `src/c/`) and a capture of the
@@ -39,6 +43,7 @@
 pub mod closed_loop;
 pub mod fmu_state;
 pub mod md;
+pub mod metrics;
 pub mod native;
 pub mod paths;
 pub mod raw;
