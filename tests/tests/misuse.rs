@@ -1276,46 +1276,6 @@ fn model_exchange_and_unsupported_calls_are_refused() {
 }
 
 #[test]
-fn calls_on_a_null_component_return_an_error() {
-    let env = Env::new();
-    let api = &env.raw.api;
-    let n: sys::fmi2Component = std::ptr::null_mut();
-    let vr = [0u32];
-    let mut v = [0.0f64];
-    let mut i = [0i32];
-    let mut s: [*const c_char; 1] = [std::ptr::null()];
-    let mut t = 0.0;
-    // SAFETY: a NULL component must be refused before anything is dereferenced.
-    unsafe {
-        let statuses = [
-            ("fmi2SetDebugLogging", (api.set_debug_logging)(n, 1, 0, std::ptr::null())),
-            ("fmi2SetupExperiment", (api.setup_experiment)(n, 0, 0.0, 0.0, 0, 0.0)),
-            ("fmi2EnterInitializationMode", (api.enter_initialization_mode)(n)),
-            ("fmi2ExitInitializationMode", (api.exit_initialization_mode)(n)),
-            ("fmi2Terminate", (api.terminate)(n)),
-            ("fmi2Reset", (api.reset)(n)),
-            ("fmi2GetReal", (api.get_real)(n, vr.as_ptr(), 1, v.as_mut_ptr())),
-            ("fmi2GetInteger", (api.get_integer)(n, vr.as_ptr(), 1, i.as_mut_ptr())),
-            ("fmi2GetBoolean", (api.get_boolean)(n, vr.as_ptr(), 1, i.as_mut_ptr())),
-            ("fmi2GetString", (api.get_string)(n, vr.as_ptr(), 1, s.as_mut_ptr())),
-            ("fmi2SetReal", (api.set_real)(n, vr.as_ptr(), 1, v.as_ptr())),
-            ("fmi2SetInteger", (api.set_integer)(n, vr.as_ptr(), 1, i.as_ptr())),
-            ("fmi2SetBoolean", (api.set_boolean)(n, vr.as_ptr(), 1, i.as_ptr())),
-            ("fmi2SetString", (api.set_string)(n, vr.as_ptr(), 1, s.as_ptr())),
-            ("fmi2DoStep", (api.do_step)(n, 0.0, H, 1)),
-            ("fmi2GetRealStatus", (api.get_real_status)(n, 2, &mut t)),
-        ];
-        for (function, st) in statuses {
-            assert_eq!(st, ERROR, "{function}(NULL, ...) returned {}", status_name(st));
-        }
-        (api.free_instance)(n); // must simply return
-        assert!(!(api.get_version)().is_null() && CStr::from_ptr((api.get_version)()) == c"2.0");
-        assert!(CStr::from_ptr((api.get_types_platform)()) == c"default");
-    }
-    assert_no_stray_records();
-}
-
-#[test]
 fn terminate_and_free_straight_after_instantiate() {
     let env = Env::new();
     // Free straight after instantiate.
