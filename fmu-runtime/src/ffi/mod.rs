@@ -22,11 +22,13 @@
 //! only by `fmi2FreeFMUstate` (not by `fmi2FreeInstance`: free the states first).
 //!
 //! Types are declared to match the standard headers as `bindgen` renders them (the
-//! `fmi-sys` crate); a test in each model crate checks every exported function against
-//! `fmi-sys`'s `fmi2…TYPE` aliases at compile time.
+//! `fmi-sys` crate). `export_fmi2!` assigns every export to its field of [`Functions`]
+//! (`fmi2_exports::FUNCTIONS`), so the compiler checks each export against the runtime's
+//! `fmi2…TYPE`; `tests/tests/abi.rs` checks each export against `fmi-sys`'s aliases.
 //!
 //! Files:
-//! - `types.rs`: the fmi2 C types and the `fmi2…TYPE` function types (re-exported here);
+//! - `types.rs`: the fmi2 C types, the 44 `fmi2…TYPE` function types and [`Functions`],
+//!   the table of them every master calls through (re-exported here);
 //! - `logger.rs`: the adapter from [`crate::Logger`] to the host's `fmi2CallbackLogger`;
 //! - `handle.rs`: the boxed instance and state behind `fmi2Component` / `fmi2FMUstate`,
 //!   their magic numbers, `with_instance` with its panic catching, [`quiet_panics`];
