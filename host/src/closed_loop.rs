@@ -31,9 +31,7 @@ impl Side {
 
     /// [`Side::load`], the reason returned.
     pub fn try_load(path: &std::path::Path) -> Result<Side, String> {
-        let fmu = RawFmu::try_load(path)?;
-        let md = ModelDescription::read(&fmu.dir);
-        assert_eq!(md.guid, fmu.guid);
+        let (fmu, md) = RawFmu::load_with_description(path)?;
         Ok(Side { fmu, md })
     }
 
@@ -220,26 +218,26 @@ impl<'a> ClosedLoop<'a> {
         for (inst, what) in [(&self.plant, "plant"), (&self.controller, "controller")] {
             ok(inst.enter_init(), || format!("{what} fmi2EnterInitializationMode"), inst)?;
         }
-        self.exchange_at(None)?;
+        self.exchange_at(When::InInitialization)?;
         ok(self.plant.exit_init(), || "plant fmi2ExitInitializationMode".into(), &self.plant)?;
         ok(self.controller.exit_init(), || "controller fmi2ExitInitializationMode".into(), &self.controller)?;
-        self.exchange_at(Some(f64::NAN))
+        self.exchange_at(When::AfterInitialization)
     }
 
     /// The value exchange: 36 values through 4 calls.
     #[inline]
     pub fn exchange(&mut self) -> Result<(), String> {
-        self.exchange_at(Some(f64::NAN))
+        self.exchange_at(When::Asked)
     }
 
-    /// The exchange; `when` names it in an error (`None`: in Initialization Mode, NaN: after
-    /// initialization, else after the step from that time).
+    /// The exchange; `when` names it in an error.
     #[inline]
-    fn exchange_at(&mut self, when: Option<f64>) -> Result<(), String> {
+    fn exchange_at(&mut self, when: When) -> Result<(), String> {
         let at = || match when {
-            None => "in Initialization Mode".to_string(),
-            Some(t) if t.is_nan() => "after initialization".to_string(),
-            Some(t) => format!("after the step from {t}"),
+            When::InInitialization => "in Initialization Mode".to_string(),
+            When::AfterInitialization => "after initialization".to_string(),
+            When::AfterStep(t) => format!("after the step from {t}"),
+            When::Asked => "(ClosedLoop::exchange)".to_string(),
         };
         let (p, c) = (&self.plant, &self.controller);
         ok(p.get_real_into(&self.p_out, &mut self.meas), || format!("plant fmi2GetReal {}", at()), p)?;
@@ -255,7 +253,7 @@ impl<'a> ClosedLoop<'a> {
         let t = time_at(0.0, h, i);
         ok(self.plant.do_step(t, h), || format!("plant fmi2DoStep({t})"), &self.plant)?;
         ok(self.controller.do_step(t, h), || format!("controller fmi2DoStep({t})"), &self.controller)?;
-        self.exchange_at(Some(t))
+        self.exchange_at(When::AfterStep(t))
     }
 
     /// Runs steps `0..n` and returns the last measurement; panics on a failed call.
@@ -279,6 +277,17 @@ impl<'a> ClosedLoop<'a> {
         self.controller.free();
         Ok(())
     }
+}
+
+/// Where an exchange happens, for its error message.
+#[derive(Clone, Copy)]
+enum When {
+    InInitialization,
+    AfterInitialization,
+    /// After both stepped from this time.
+    AfterStep(f64),
+    /// A call of [`ClosedLoop::exchange`].
+    Asked,
 }
 
 /// Runs one closed loop on fresh instances named `<tag>.plant` and `<tag>.controller`.

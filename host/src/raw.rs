@@ -85,6 +85,11 @@ impl RawFmu {
 
     /// [`RawFmu::load`], the reason returned.
     pub fn try_load(fmu: &Path) -> Result<RawFmu, String> {
+        Self::load_with_description(fmu).map(|(f, _)| f)
+    }
+
+    /// [`RawFmu::try_load`], with the model description it read.
+    pub fn load_with_description(fmu: &Path) -> Result<(RawFmu, ModelDescription), String> {
         let file = std::fs::File::open(fmu).map_err(|e| {
             format!("{}: {e} (package the FMUs first: cargo run --release -p packaging)", fmu.display())
         })?;
@@ -108,16 +113,17 @@ impl RawFmu {
         let resource_uri = url::Url::from_file_path(dir.join("resources"))
             .map_err(|()| format!("{}: no file URI", dir.display()))?
             .to_string();
-        Ok(RawFmu {
+        let raw = RawFmu {
             api,
-            guid: md.guid,
+            guid: md.guid.clone(),
             model_identifier,
             resource_uri,
             library_path,
             dir,
             _library: Some(library),
             _unzipped: Some(unzipped),
-        })
+        };
+        Ok((raw, md))
     }
 
     /// A model crate linked into this process, e.g.
