@@ -104,6 +104,8 @@ impl Model for Controller {
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 60.0, tolerance: 1e-6, step_size: 0.001 },
         can_get_and_set_fmu_state: true,
         can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+        model_exchange: None,
     };
     // This project's magic numbers, the same for both of its FMUs (the GUID tells their
     // states apart): "AUVCMGFM" marks a live instance, "AUVCMGST" an FMU state.

@@ -1,4 +1,4 @@
-//! The FMI 2.0 Co-Simulation layer shared by this project's FMUs.
+//! The FMI 2.0 layer (Co-Simulation and Model Exchange) shared by this project's FMUs.
 //!
 //! A model crate implements [`Model`] (its equations and its variable table) and calls
 //! [`export_fmi2!`] once; this crate supplies everything else: the C ABI with panic
@@ -22,7 +22,7 @@ pub mod uri;
 pub mod vars;
 pub mod xml;
 
-pub use instance::{Instance, Mode, Status, state};
+pub use instance::{EventInfo, Instance, Interface, Mode, Status, state};
 pub use logging::Logger;
 pub use vars::*;
 
@@ -87,6 +87,40 @@ pub trait Model: Sized + Send + Clone + 'static {
     /// The units the variables may use, for `UnitDefinitions` (only those used are written,
     /// in this order). Default: the SI catalogue [`vars::UNITS`].
     const UNITS: &'static [UnitDef] = vars::UNITS;
+
+    // ---- Model Exchange: called only if `INFO.model_exchange` is `Some` ----------------
+    //
+    // The runtime owns time, inputs and parameters; the model owns its continuous states
+    // (set by the integrator, never changed by the model) and its discrete states (changed
+    // only in `update_discrete_states`, in Event Mode). The state derivatives are variables
+    // of the table (`Variable::derivative`), written by `outputs` like every calculated
+    // variable, so that `fmi2GetDerivatives` and `fmi2GetReal` of a `der(..)` agree, and
+    // in both interfaces.
+
+    /// The continuous states, in the order of the table's derivative variables.
+    fn continuous_states(&self) -> &[f64] {
+        &[]
+    }
+    /// Replaces the continuous states (same length as [`Model::continuous_states`]; the
+    /// runtime has checked that every value is finite).
+    fn set_continuous_states(&mut self, _x: &[f64]) {}
+    /// The event indicators at time `t` for the current states and `values`
+    /// (`numberOfEventIndicators` of them). A state event is a change of sign of one.
+    fn event_indicators(&self, _values: &[f64], _t: f64, _z: &mut [f64]) {}
+    /// In Event Mode (`fmi2NewDiscreteStates`): updates the discrete states from the
+    /// current continuous states and `values`; returns whether any discrete state changed.
+    /// A second call without a change in between must return `false` (the master iterates
+    /// until nothing changes).
+    fn update_discrete_states(&mut self, _values: &[f64], _t: f64) -> bool {
+        false
+    }
+    /// `fmi2GetDirectionalDerivative` (only if `INFO.provides_directional_derivative`):
+    /// `seed` holds, by value reference, the tangent of the Knowns (inputs and continuous
+    /// states; zero elsewhere); writes into `tangent`, by value reference, the exact
+    /// directional derivative of every output and every state derivative at time `t`
+    /// (other entries are ignored). Exact: from the model's equations, never by finite
+    /// differences. Parameters, time and discrete states have no tangent.
+    fn directional_derivative(&self, _values: &[f64], _t: f64, _seed: &[f64], _tangent: &mut [f64]) {}
 }
 
 /// The default start values of a model (the `start` of every variable with one, 0

@@ -83,15 +83,18 @@ impl Initial {
     }
 }
 
-/// Output dependencies for `ModelStructure/Outputs` (FMI 2.0 §2.2.8).
+/// The dependencies of an output or a state derivative for `ModelStructure/Outputs` and
+/// `ModelStructure/Derivatives` (FMI 2.0 §2.2.8).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Dependencies {
-    /// Not an output (or not listed).
+    /// Not an output or a derivative (or not listed).
     NotApplicable,
-    /// Depends on no input: only on states, time and parameters (`dependencies=""`).
-    StatesOnly,
-    /// Direct feedthrough from exactly these inputs (by variable name).
-    Inputs(&'static [&'static str]),
+    /// Depends on no Known (`dependencies=""`): only on time and parameters, or, for an
+    /// output that is itself a continuous state, on nothing but itself.
+    NoKnowns,
+    /// Depends on exactly these Knowns (by variable name): inputs and, in a model with
+    /// Model Exchange, continuous states (variables that a derivative names).
+    Knowns(&'static [&'static str]),
 }
 
 /// One scalar variable of the model description.
@@ -115,6 +118,10 @@ pub struct Variable {
     pub display_unit: Option<&'static str>,
     pub min: Option<f64>,
     pub max: Option<f64>,
+    /// `nominal` (written for Reals when given): the scale of a continuous state, which
+    /// `fmi2GetNominalsOfContinuousStates` returns and integrators use for absolute
+    /// tolerances.
+    pub nominal: Option<f64>,
     pub description: &'static str,
     pub dependencies: Dependencies,
     /// The inputs an output depends on in Initialization Mode (`ModelStructure/
@@ -123,6 +130,11 @@ pub struct Variable {
     /// output that reads a state whose initial value the model builds from inputs (or, with
     /// a shorter list, one whose dependence on an input vanishes at the start).
     pub initial_inputs: Option<&'static [&'static str]>,
+    /// For a state derivative (`der(x)`, Model Exchange): the name of its state, written as
+    /// the `derivative` attribute (the 1-based index of the state) and listed, in table
+    /// order, under `ModelStructure/Derivatives`. The state derivatives' order is the order
+    /// of the continuous-state vector of `fmi2GetContinuousStates`.
+    pub derivative_of: Option<&'static str>,
 }
 
 impl Variable {
@@ -237,6 +249,19 @@ pub struct ModelInfo {
     pub default_experiment: DefaultExperiment,
     pub can_get_and_set_fmu_state: bool,
     pub can_serialize_fmu_state: bool,
+    /// `providesDirectionalDerivative` (in every interface the model description declares):
+    /// the model implements [`crate::Model::directional_derivative`].
+    pub provides_directional_derivative: bool,
+    /// Declares the Model Exchange interface besides Co-Simulation (`None`: Co-Simulation
+    /// only). The continuous states are the variables the table's derivatives name.
+    pub model_exchange: Option<ModelExchangeInfo>,
+}
+
+/// The static facts of a model's Model Exchange interface.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModelExchangeInfo {
+    /// `numberOfEventIndicators`.
+    pub number_of_event_indicators: usize,
 }
 
 /// Checks a variable table for the rules the runtime and the emitter rely on. Returns the
@@ -291,6 +316,11 @@ pub fn check_table_with(vars: &[Variable], units: &[UnitDef]) -> Vec<String> {
                 problems.push(format!("{}: display unit {d} not declared under {u}", v.name));
             }
         }
+        if let Some(n) = v.nominal
+            && !(n.is_finite() && n > 0.0)
+        {
+            problems.push(format!("{}: nominal {n} is not finite and > 0", v.name));
+        }
         if v.has_start() && !v.start.is_finite() {
             problems.push(format!("{}: start value not finite", v.name));
         }
@@ -304,21 +334,37 @@ pub fn check_table_with(vars: &[Variable], units: &[UnitDef]) -> Vec<String> {
         {
             problems.push(format!("{}: start {} above max {hi}", v.name, v.start));
         }
+        let is_derivative = v.derivative_of.is_some();
+        if let Some(state) = v.derivative_of {
+            if (v.ty, v.causality, v.variability) != (VarType::Real, C::Local, V::Continuous) {
+                problems.push(format!("{}: a derivative must be a continuous local Real", v.name));
+            }
+            match vars.iter().find(|w| w.name == state) {
+                Some(w) if w.ty == VarType::Real && w.variability == V::Continuous && w.derivative_of.is_none() => {}
+                _ => problems.push(format!("{}: its state {state} is not a continuous Real variable", v.name)),
+            }
+            if vars[..i].iter().any(|w| w.derivative_of == Some(state)) {
+                problems.push(format!("{}: state {state} has a second derivative variable", v.name));
+            }
+        }
         match (v.causality, v.dependencies) {
             (C::Output, Dependencies::NotApplicable) => {
                 problems.push(format!("{}: output without declared dependencies", v.name))
             }
-            (C::Output, Dependencies::Inputs(deps)) => {
+            (_, Dependencies::Knowns(deps)) if v.causality == C::Output || is_derivative => {
                 for d in deps {
-                    match vars.iter().find(|w| w.name == *d) {
-                        Some(w) if w.causality == C::Input => {}
-                        _ => problems.push(format!("{}: dependency {d} is not an input", v.name)),
+                    let known = vars.iter().find(|w| w.name == *d).is_some_and(|w| {
+                        w.causality == C::Input || vars.iter().any(|x| x.derivative_of == Some(w.name))
+                    });
+                    if !known {
+                        problems.push(format!("{}: dependency {d} is neither an input nor a continuous state", v.name));
                     }
                 }
             }
-            (C::Output, Dependencies::StatesOnly) => {}
+            (_, Dependencies::NoKnowns) if v.causality == C::Output || is_derivative => {}
             (_, Dependencies::NotApplicable) => {}
-            _ => problems.push(format!("{}: dependencies on a non-output", v.name)),
+            _ => problems
+                .push(format!("{}: dependencies on a variable that is neither an output nor a derivative", v.name)),
         }
         if let Some(deps) = v.initial_inputs {
             if v.causality != C::Output {
@@ -350,7 +396,7 @@ impl Variable {
             Causality::Parameter => Some(Initial::Exact),
         };
         let dependencies = match causality {
-            Causality::Output => Dependencies::StatesOnly,
+            Causality::Output => Dependencies::NoKnowns,
             _ => Dependencies::NotApplicable,
         };
         Variable {
@@ -365,9 +411,11 @@ impl Variable {
             display_unit: None,
             min: None,
             max: None,
+            nominal: None,
             description,
             dependencies,
             initial_inputs: None,
+            derivative_of: None,
         }
     }
 
@@ -419,6 +467,12 @@ impl Variable {
         self
     }
 
+    /// Sets `nominal`.
+    pub const fn nominal(mut self, nominal: f64) -> Self {
+        self.nominal = Some(nominal);
+        self
+    }
+
     /// Sets `min` and `max`.
     pub const fn range(mut self, min: Option<f64>, max: Option<f64>) -> Self {
         self.min = min;
@@ -426,10 +480,27 @@ impl Variable {
         self
     }
 
-    /// Declares the inputs an output depends on directly.
-    pub const fn depends_on(mut self, inputs: &'static [&'static str]) -> Self {
-        self.dependencies = Dependencies::Inputs(inputs);
+    /// Declares the Knowns an output or a state derivative depends on: inputs (direct
+    /// feedthrough) and, with Model Exchange, continuous states.
+    pub const fn depends_on(mut self, knowns: &'static [&'static str]) -> Self {
+        self.dependencies = Dependencies::Knowns(knowns);
         self
+    }
+
+    /// The derivative `der(state)` of a continuous state (Model Exchange): a continuous
+    /// local Real (initial = calculated) that depends on no Known until
+    /// [`Variable::depends_on`] says which.
+    pub const fn derivative(
+        name: &'static str,
+        state: &'static str,
+        unit: Option<&'static str>,
+        description: &'static str,
+    ) -> Self {
+        let mut v = Self::new(name, VarType::Real, Causality::Local, Variability::Continuous, description);
+        v.unit = unit;
+        v.derivative_of = Some(state);
+        v.dependencies = Dependencies::NoKnowns;
+        v
     }
 
     /// Declares the inputs an output depends on in Initialization Mode, where they differ

@@ -117,20 +117,29 @@ pub fn writes_start(v: &Variable) -> bool {
     effective_initial(v) != Some(Initial::Calculated)
 }
 
-/// The 1-based indices (in `ModelVariables`) of the Knowns an output depends on at
-/// communication points: `Some(vec![])` for [`Dependencies::StatesOnly`], the sorted
-/// indices of the named inputs for [`Dependencies::Inputs`], `None` ("depends on all
-/// Knowns", no attribute) when the variable declares nothing or names a variable that is
-/// not an input of the table (which `check_table` reports).
+/// The 1-based index (in `ModelVariables`) of the variable named `name` if it is a Known of
+/// an output or a derivative: an input, or a continuous state (a variable some derivative
+/// names).
+fn known_index(vars: &[Variable], name: &str) -> Option<usize> {
+    let i = vars.iter().position(|w| w.name == name)?;
+    let w = &vars[i];
+    (w.causality == Causality::Input || vars.iter().any(|x| x.derivative_of == Some(w.name))).then_some(i + 1)
+}
+
+/// The 1-based indices (in `ModelVariables`) of the Knowns an output or a state derivative
+/// depends on at communication points and in Continuous-Time Mode: `Some(vec![])` for
+/// [`Dependencies::NoKnowns`], the sorted indices of the named inputs and states for
+/// [`Dependencies::Knowns`], `None` ("depends on all Knowns", no attribute) when the
+/// variable declares nothing or names a variable that is neither (which `check_table`
+/// reports).
 pub fn output_dependencies(vars: &[Variable], v: &Variable) -> Option<Vec<usize>> {
     match v.dependencies {
         Dependencies::NotApplicable => None,
-        Dependencies::StatesOnly => Some(Vec::new()),
-        Dependencies::Inputs(names) => {
+        Dependencies::NoKnowns => Some(Vec::new()),
+        Dependencies::Knowns(names) => {
             let mut idx = Vec::with_capacity(names.len());
             for name in names {
-                let i = vars.iter().position(|w| w.name == *name && w.causality == Causality::Input)?;
-                idx.push(i + 1);
+                idx.push(known_index(vars, name)?);
             }
             idx.sort_unstable();
             idx.dedup();
@@ -140,10 +149,11 @@ pub fn output_dependencies(vars: &[Variable], v: &Variable) -> Option<Vec<usize>
 }
 
 /// The 1-based indices of the Knowns an initial unknown depends on in Initialization Mode:
-/// the inputs of [`Variable::initial_inputs`] if the table gives them, else those of
-/// [`output_dependencies`], and every parameter (all of them: see the module
-/// documentation); sorted. `None` ("depends on all Knowns", no attribute) where the inputs
-/// are unknown or name a variable that is not an input.
+/// the inputs of [`Variable::initial_inputs`] if the table gives them, else the inputs
+/// among those of [`output_dependencies`] (continuous states are not Knowns there: they are
+/// initial unknowns themselves, computed from parameters), and every parameter (all of
+/// them: see the module documentation); sorted. `None` ("depends on all Knowns", no
+/// attribute) where the inputs are unknown or name a variable that is not an input.
 pub fn initial_unknown_dependencies(vars: &[Variable], v: &Variable) -> Option<Vec<usize>> {
     let mut idx = match v.initial_inputs {
         Some(names) => {
@@ -153,7 +163,11 @@ pub fn initial_unknown_dependencies(vars: &[Variable], v: &Variable) -> Option<V
             }
             idx
         }
-        None => output_dependencies(vars, v)?,
+        None => {
+            let mut idx = output_dependencies(vars, v)?;
+            idx.retain(|&i| vars[i - 1].causality == Causality::Input);
+            idx
+        }
     };
     idx.extend(
         vars.iter()
@@ -166,13 +180,20 @@ pub fn initial_unknown_dependencies(vars: &[Variable], v: &Variable) -> Option<V
     Some(idx)
 }
 
-/// The 1-based indices of the `InitialUnknowns`: outputs with `initial` approx or
-/// calculated, in index order.
+/// The 1-based indices of the state derivatives (`ModelStructure/Derivatives`), in table
+/// order (= the order of the continuous-state vector).
+pub fn derivatives(vars: &[Variable]) -> Vec<usize> {
+    vars.iter().enumerate().filter(|(_, v)| v.derivative_of.is_some()).map(|(i, _)| i + 1).collect()
+}
+
+/// The 1-based indices of the `InitialUnknowns`: outputs and state derivatives with
+/// `initial` approx or calculated, in index order (a continuous state of this project is an
+/// output, so the states are among the outputs).
 pub fn initial_unknowns(vars: &[Variable]) -> Vec<usize> {
     vars.iter()
         .enumerate()
         .filter(|(_, v)| {
-            v.causality == Causality::Output
+            (v.causality == Causality::Output || v.derivative_of.is_some())
                 && matches!(effective_initial(v), Some(Initial::Approx | Initial::Calculated))
         })
         .map(|(i, _)| i + 1)
@@ -310,6 +331,20 @@ fn write_unit(out: &mut String, u: &UnitDef) {
     end(out, 2, "Unit");
 }
 
+/// One `Unknown` of `Outputs` or `Derivatives`: `dependencies` when known, and
+/// `dependenciesKind` (all `dependent`) when that list is not empty.
+fn write_unknown(out: &mut String, index: usize, deps: Option<Vec<usize>>) {
+    let mut tag = Tag::open(out, 3, "Unknown").attr("index", &index.to_string());
+    if let Some(deps) = deps {
+        let list: Vec<String> = deps.iter().map(usize::to_string).collect();
+        tag = tag.attr("dependencies", &list.join(" "));
+        if !deps.is_empty() {
+            tag = tag.attr("dependenciesKind", &vec!["dependent"; deps.len()].join(" "));
+        }
+    }
+    tag.close();
+}
+
 /// Renders the whole model description with the given `guid`.
 fn render(info: &ModelInfo, vars: &[Variable], units: &[UnitDef], guid: &str) -> String {
     let mut out = String::with_capacity(1024 + 400 * vars.len());
@@ -326,8 +361,23 @@ fn render(info: &ModelInfo, vars: &[Variable], units: &[UnitDef], guid: &str) ->
         .attr("generationTool", GENERATION_TOOL)
         .attr("generationDateAndTime", GENERATION_DATE)
         .attr("variableNamingConvention", "structured")
-        .attr("numberOfEventIndicators", "0")
+        .attr("numberOfEventIndicators", &info.model_exchange.map_or(0, |me| me.number_of_event_indicators).to_string())
         .children();
+
+    if info.model_exchange.is_some() {
+        // completedIntegratorStepNotNeeded: the model has no step events, and masters
+        // disagree on when they call fmi2CompletedIntegratorStep (docs/MODEL-EXCHANGE.md).
+        Tag::open(&mut out, 1, "ModelExchange")
+            .attr("modelIdentifier", info.model_identifier)
+            .attr_bool("needsExecutionTool", false)
+            .attr_bool("completedIntegratorStepNotNeeded", true)
+            .attr_bool("canBeInstantiatedOnlyOncePerProcess", false)
+            .attr_bool("canNotUseMemoryManagementFunctions", true)
+            .attr_bool("canGetAndSetFMUstate", info.can_get_and_set_fmu_state)
+            .attr_bool("canSerializeFMUstate", info.can_serialize_fmu_state)
+            .attr_bool("providesDirectionalDerivative", info.provides_directional_derivative)
+            .close();
+    }
 
     Tag::open(&mut out, 1, "CoSimulation")
         .attr("modelIdentifier", info.model_identifier)
@@ -340,7 +390,7 @@ fn render(info: &ModelInfo, vars: &[Variable], units: &[UnitDef], guid: &str) ->
         .attr_bool("canNotUseMemoryManagementFunctions", true)
         .attr_bool("canGetAndSetFMUstate", info.can_get_and_set_fmu_state)
         .attr_bool("canSerializeFMUstate", info.can_serialize_fmu_state)
-        .attr_bool("providesDirectionalDerivative", false)
+        .attr_bool("providesDirectionalDerivative", info.provides_directional_derivative)
         .close();
 
     // Units: those of the table that a Real variable uses, in table order, then any
@@ -398,7 +448,12 @@ fn render(info: &ModelInfo, vars: &[Variable], units: &[UnitDef], guid: &str) ->
                 .attr_opt("displayUnit", v.unit.and(v.display_unit).map(str::to_owned))
                 .attr_opt("min", v.min.map(format_real))
                 .attr_opt("max", v.max.map(format_real))
-                .attr_opt("start", start.map(format_real)),
+                .attr_opt("nominal", v.nominal.map(format_real))
+                .attr_opt("start", start.map(format_real))
+                .attr_opt(
+                    "derivative",
+                    v.derivative_of.and_then(|s| vars.iter().position(|w| w.name == s)).map(|i| (i + 1).to_string()),
+                ),
             VarType::Integer => tag
                 .attr_opt("min", v.min.map(format_integer))
                 .attr_opt("max", v.max.map(format_integer))
@@ -415,6 +470,7 @@ fn render(info: &ModelInfo, vars: &[Variable], units: &[UnitDef], guid: &str) ->
     let outputs: Vec<(usize, &Variable)> =
         vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, v)| (i + 1, v)).collect();
     let initial = initial_unknowns(vars);
+    let derivs = derivatives(vars);
     if outputs.is_empty() && initial.is_empty() {
         Tag::open(&mut out, 1, "ModelStructure").close();
     } else {
@@ -422,17 +478,16 @@ fn render(info: &ModelInfo, vars: &[Variable], units: &[UnitDef], guid: &str) ->
         if !outputs.is_empty() {
             Tag::open(&mut out, 2, "Outputs").children();
             for (index, v) in outputs {
-                let mut tag = Tag::open(&mut out, 3, "Unknown").attr("index", &index.to_string());
-                if let Some(deps) = output_dependencies(vars, v) {
-                    let list: Vec<String> = deps.iter().map(usize::to_string).collect();
-                    tag = tag.attr("dependencies", &list.join(" "));
-                    if !deps.is_empty() {
-                        tag = tag.attr("dependenciesKind", &vec!["dependent"; deps.len()].join(" "));
-                    }
-                }
-                tag.close();
+                write_unknown(&mut out, index, output_dependencies(vars, v));
             }
             end(&mut out, 2, "Outputs");
+        }
+        if !derivs.is_empty() {
+            Tag::open(&mut out, 2, "Derivatives").children();
+            for index in derivs {
+                write_unknown(&mut out, index, output_dependencies(vars, &vars[index - 1]));
+            }
+            end(&mut out, 2, "Derivatives");
         }
         if !initial.is_empty() {
             Tag::open(&mut out, 2, "InitialUnknowns").children();
@@ -479,9 +534,11 @@ mod tests {
             display_unit: None,
             min: None,
             max: None,
+            nominal: None,
             description: "a variable",
             dependencies: Dependencies::NotApplicable,
             initial_inputs: None,
+            derivative_of: None,
         }
     }
 
@@ -522,22 +579,22 @@ mod tests {
         // 7
         Variable {
             unit: Some("rad/s"),
-            dependencies: Dependencies::StatesOnly,
+            dependencies: Dependencies::NoKnowns,
             ..var("y.state", 6, T::Real, C::Output, V::Continuous, Some(Initial::Calculated), 0.0)
         },
         // 8
         Variable {
-            dependencies: Dependencies::Inputs(&["u[2]", "u[1]"]),
+            dependencies: Dependencies::Knowns(&["u[2]", "u[1]"]),
             ..var("y.feedthrough", 7, T::Real, C::Output, V::Continuous, Some(Initial::Calculated), 0.0)
         },
         // 9
         Variable {
-            dependencies: Dependencies::StatesOnly,
+            dependencies: Dependencies::NoKnowns,
             ..var("y.saturated", 8, T::Boolean, C::Output, V::Discrete, Some(Initial::Exact), 0.0)
         },
         // 10
         Variable {
-            dependencies: Dependencies::Inputs(&["u[1]"]),
+            dependencies: Dependencies::Knowns(&["u[1]"]),
             ..var("y.mode", 9, T::Integer, C::Output, V::Discrete, Some(Initial::Approx), 2.0)
         },
         // 11
@@ -554,6 +611,8 @@ mod tests {
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, tolerance: 1e-6, step_size: 0.01 },
         can_get_and_set_fmu_state: true,
         can_serialize_fmu_state: false,
+        provides_directional_derivative: false,
+        model_exchange: None,
     };
 
     #[derive(Clone)]
@@ -781,7 +840,7 @@ mod tests {
 
     #[test]
     fn unresolvable_dependencies_fall_back_to_all_knowns() {
-        let v = Variable { dependencies: Dependencies::Inputs(&["geometry.length"]), ..VARS[7] };
+        let v = Variable { dependencies: Dependencies::Knowns(&["geometry.length"]), ..VARS[7] };
         assert_eq!(output_dependencies(VARS, &v), None);
         let v = Variable { dependencies: Dependencies::NotApplicable, ..VARS[7] };
         assert_eq!(output_dependencies(VARS, &v), None);
@@ -814,7 +873,7 @@ mod tests {
         vars[1].start = 0.2;
         assert_ne!(guid_of(&INFO, &vars), g, "start value change");
         let mut vars = VARS.to_vec();
-        vars[6].dependencies = Dependencies::Inputs(&["u[1]"]);
+        vars[6].dependencies = Dependencies::Knowns(&["u[1]"]);
         assert_ne!(guid_of(&INFO, &vars), g, "dependency change");
         let mut vars = VARS.to_vec();
         vars[4].name = "v[1]";

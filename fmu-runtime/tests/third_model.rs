@@ -57,6 +57,8 @@ mod thermal {
             default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, tolerance: 1e-6, step_size: 0.1 },
             can_get_and_set_fmu_state: true,
             can_serialize_fmu_state: true,
+            provides_directional_derivative: false,
+            model_exchange: None,
         };
         const UNITS: &'static [UnitDef] = UNITS;
         const INSTANCE_MAGIC: [u8; 8] = *b"THERMINS";

@@ -33,9 +33,11 @@ const fn var(
         display_unit: None,
         min: None,
         max: None,
+        nominal: None,
         description: "a test variable",
         dependencies: Dependencies::NotApplicable,
         initial_inputs: None,
+        derivative_of: None,
     }
 }
 
@@ -55,7 +57,7 @@ static VARS: &[Variable] = &[
     },
     Variable {
         unit: Some("m"),
-        dependencies: Dependencies::StatesOnly,
+        dependencies: Dependencies::NoKnowns,
         ..var(
             "y.position",
             3,
@@ -67,11 +69,11 @@ static VARS: &[Variable] = &[
         )
     },
     Variable {
-        dependencies: Dependencies::Inputs(&["u.angle"]),
+        dependencies: Dependencies::Knowns(&["u.angle"]),
         ..var("y.command", 4, VarType::Real, Causality::Output, Variability::Continuous, Some(Initial::Calculated), 0.0)
     },
     Variable {
-        dependencies: Dependencies::StatesOnly,
+        dependencies: Dependencies::NoKnowns,
         ..var("y.saturated", 5, VarType::Boolean, Causality::Output, Variability::Discrete, Some(Initial::Exact), 0.0)
     },
     var("internal.count", 6, VarType::Integer, Causality::Local, Variability::Discrete, Some(Initial::Calculated), 0.0),
@@ -91,6 +93,8 @@ impl Model for TestFmu {
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 2.0, tolerance: 1e-6, step_size: 0.05 },
         can_get_and_set_fmu_state: true,
         can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+        model_exchange: None,
     };
     fn variables() -> &'static [Variable] {
         VARS

@@ -57,6 +57,8 @@ impl Model for Bomb {
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 0.1 },
         can_get_and_set_fmu_state: true,
         can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+        model_exchange: None,
     };
     fn variables() -> &'static [Variable] {
         &VARS

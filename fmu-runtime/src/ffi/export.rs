@@ -236,15 +236,17 @@ macro_rules! export_fmi2 {
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 c: fmi2Component,
-                _u: *const fmi2ValueReference,
-                _nu: usize,
-                _z: *const fmi2ValueReference,
-                _nz: usize,
-                _dv: *const fmi2Real,
-                _dz: *mut fmi2Real,
+                unknowns: *const fmi2ValueReference,
+                n_unknown: usize,
+                knowns: *const fmi2ValueReference,
+                n_known: usize,
+                dv_known: *const fmi2Real,
+                dv_unknown: *mut fmi2Real,
             ) -> fmi2Status {
-                // SAFETY: the host's pointer, checked inside.
-                unsafe { unsupported::<M>(c, Func::GetDirectionalDerivative, "providesDirectionalDerivative is false") }
+                // SAFETY: the host's pointers, checked inside.
+                unsafe {
+                    get_directional_derivative::<M>(c, unknowns, n_unknown, knowns, n_known, dv_known, dv_unknown)
+                }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
@@ -335,78 +337,80 @@ macro_rules! export_fmi2 {
                 unsafe { get_other_status::<M, fmi2String>(c, Func::GetStringStatus, k, v, "fmi2String") }
             }
 
-            // Model Exchange symbols: exported so that loaders which resolve every FMI 2
-            // symbol accept the library (FMPy#735, PyFMI#240); each refuses with a log line.
+            // Model Exchange: a Co-Simulation-only model refuses each of these in its
+            // instances (the state machine's interface check), with a log line; they are
+            // exported anyway so that loaders which resolve every FMI 2 symbol accept the
+            // library (FMPy#735, PyFMI#240).
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
-                unsafe { model_exchange_only::<M>(c, "fmi2EnterEventMode") }
+                unsafe { simple::<M>(c, Func::EnterEventMode) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
-            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, _e: *mut fmi2EventInfo) -> fmi2Status {
-                // SAFETY: the host's pointer, checked inside.
-                unsafe { model_exchange_only::<M>(c, "fmi2NewDiscreteStates") }
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, e: *mut fmi2EventInfo) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { new_discrete_states::<M>(c, e) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
-                unsafe { model_exchange_only::<M>(c, "fmi2EnterContinuousTimeMode") }
+                unsafe { simple::<M>(c, Func::EnterContinuousTimeMode) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
                 c: fmi2Component,
-                _no_set_prior: fmi2Boolean,
-                _enter_event: *mut fmi2Boolean,
-                _terminate: *mut fmi2Boolean,
+                no_set_prior: fmi2Boolean,
+                enter_event: *mut fmi2Boolean,
+                terminate: *mut fmi2Boolean,
             ) -> fmi2Status {
-                // SAFETY: the host's pointer, checked inside.
-                unsafe { model_exchange_only::<M>(c, "fmi2CompletedIntegratorStep") }
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { completed_integrator_step::<M>(c, no_set_prior, enter_event, terminate) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
-            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, _t: fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
-                unsafe { model_exchange_only::<M>(c, "fmi2SetTime") }
+                unsafe { set_time::<M>(c, t) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetContinuousStates(
                 c: fmi2Component,
-                _x: *const fmi2Real,
-                _n: usize,
+                x: *const fmi2Real,
+                n: usize,
             ) -> fmi2Status {
-                // SAFETY: the host's pointer, checked inside.
-                unsafe { model_exchange_only::<M>(c, "fmi2SetContinuousStates") }
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { set_continuous_states::<M>(c, x, n) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
-            pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, _dx: *mut fmi2Real, _n: usize) -> fmi2Status {
-                // SAFETY: the host's pointer, checked inside.
-                unsafe { model_exchange_only::<M>(c, "fmi2GetDerivatives") }
+            pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, n: usize) -> fmi2Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { get_real_vector::<M>(c, Func::GetDerivatives, dx, n) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetEventIndicators(
                 c: fmi2Component,
-                _z: *mut fmi2Real,
-                _n: usize,
+                z: *mut fmi2Real,
+                n: usize,
             ) -> fmi2Status {
-                // SAFETY: the host's pointer, checked inside.
-                unsafe { model_exchange_only::<M>(c, "fmi2GetEventIndicators") }
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { get_real_vector::<M>(c, Func::GetEventIndicators, z, n) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetContinuousStates(
                 c: fmi2Component,
-                _x: *mut fmi2Real,
-                _n: usize,
+                x: *mut fmi2Real,
+                n: usize,
             ) -> fmi2Status {
-                // SAFETY: the host's pointer, checked inside.
-                unsafe { model_exchange_only::<M>(c, "fmi2GetContinuousStates") }
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { get_real_vector::<M>(c, Func::GetContinuousStates, x, n) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
                 c: fmi2Component,
-                _x: *mut fmi2Real,
-                _n: usize,
+                x: *mut fmi2Real,
+                n: usize,
             ) -> fmi2Status {
-                // SAFETY: the host's pointer, checked inside.
-                unsafe { model_exchange_only::<M>(c, "fmi2GetNominalsOfContinuousStates") }
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { get_real_vector::<M>(c, Func::GetNominalsOfContinuousStates, x, n) }
             }
 
             /// This model's functions as the standard's function table, for masters in the

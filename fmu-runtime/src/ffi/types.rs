@@ -193,7 +193,7 @@ pub struct Functions {
     pub get_string_status: fmi2GetStringStatusTYPE,
 }
 
-/// `fmi2EventInfo` (Model Exchange; only for the refused `fmi2NewDiscreteStates`).
+/// `fmi2EventInfo`, the out argument of `fmi2NewDiscreteStates` (Model Exchange).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default)]
 pub struct fmi2EventInfo {

@@ -10,17 +10,18 @@ use super::handle::*;
 use super::logger::CLogger;
 use super::types::*;
 use crate::Model;
-use crate::instance::{Func, Instance, Status, StatusKind, state};
+use crate::instance::{Func, Instance, Interface, Status, StatusKind, state};
 use crate::logging::{Logger, NullLogger};
 use crate::vars::Category;
 
 /// Why `fmi2Instantiate` refuses an `fmuType` that is neither value of `fmi2Type`. The C
 /// enum travels as an `int`; a negative one arrives here as its two's complement.
-pub(super) fn fmu_type_message(fmu_type: fmi2Type) -> String {
+pub(super) fn fmu_type_message(fmu_type: fmi2Type, model_exchange: bool) -> String {
     let signed = fmu_type as c_int;
     let value = if signed < 0 { format!("{fmu_type} ({signed} as a signed C int)") } else { format!("{fmu_type}") };
+    let supports = if model_exchange { "this FMU supports both" } else { "this FMU supports fmi2CoSimulation only" };
     format!(
-        "argument fmuType = {value} is not an fmi2Type: expected fmi2ModelExchange = {FMI2_MODEL_EXCHANGE} or fmi2CoSimulation = {FMI2_CO_SIMULATION} (this FMU supports fmi2CoSimulation only)"
+        "argument fmuType = {value} is not an fmi2Type: expected fmi2ModelExchange = {FMI2_MODEL_EXCHANGE} or fmi2CoSimulation = {FMI2_CO_SIMULATION} ({supports})"
     )
 }
 
@@ -78,10 +79,9 @@ pub unsafe fn instantiate<M: Model>(
             Ok(None) => return refuse(logger.as_ref(), "argument instanceName is NULL".into()),
             Err(e) => return refuse(logger.as_ref(), format!("argument instanceName is {e}")),
         };
-        // fmi2Type has two values; anything else is refused here, with the value, before
-        // the instance sees only "Co-Simulation or not".
+        // fmi2Type has two values; anything else is refused here, with the value.
         if fmu_type != FMI2_MODEL_EXCHANGE && fmu_type != FMI2_CO_SIMULATION {
-            return refuse(logger.as_ref(), fmu_type_message(fmu_type));
+            return refuse(logger.as_ref(), fmu_type_message(fmu_type, M::INFO.model_exchange.is_some()));
         }
         // SAFETY: NULL or NUL-terminated, by the caller's contract.
         let guid = match unsafe { opt_str(guid) } {
@@ -103,14 +103,8 @@ pub unsafe fn instantiate<M: Model>(
                 None
             }
         };
-        match Instance::<M>::instantiate(
-            name,
-            fmu_type == FMI2_CO_SIMULATION,
-            guid,
-            resource,
-            logger,
-            logging_on != fmi2False,
-        ) {
+        let interface = if fmu_type == FMI2_CO_SIMULATION { Interface::CoSimulation } else { Interface::ModelExchange };
+        match Instance::<M>::instantiate(name, interface, guid, resource, logger, logging_on != fmi2False) {
             Some(inst) => Box::into_raw(Box::new(Handle { magic: magic::<M>(), inst })).cast::<c_void>(),
             None => std::ptr::null_mut(),
         }
@@ -204,6 +198,8 @@ pub unsafe fn simple<M: Model>(c: fmi2Component, f: Func) -> fmi2Status {
             Func::ExitInitializationMode => inst.exit_initialization_mode(),
             Func::Terminate => inst.terminate(),
             Func::Reset => inst.reset(),
+            Func::EnterEventMode => inst.enter_event_mode(),
+            Func::EnterContinuousTimeMode => inst.enter_continuous_time_mode(),
             Func::CancelStep => inst.unsupported(f, "no asynchronous step is in progress"),
             _ => inst.refuse(f, "internal: not an argument-less function"),
         })
@@ -613,17 +609,140 @@ pub unsafe fn unsupported<M: Model>(c: fmi2Component, f: Func, why: &str) -> fmi
     unsafe { with_instance::<M>(c, f, |inst| inst.unsupported(f, why)) }
 }
 
-/// A Model Exchange function: this is a Co-Simulation-only FMU.
+// ---- Model Exchange ----------------------------------------------------------------------
+
+/// `fmi2NewDiscreteStates`: every field of `*eventInfo` is written on success.
+///
+/// # Safety
+/// `c` as in [`with_instance`]; `info` NULL or writable.
+pub unsafe fn new_discrete_states<M: Model>(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
+    const F: Func = Func::NewDiscreteStates;
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let out = array_arg!(inst, F, slice_mut(info, 1), "eventInfo", "fmi2EventInfo");
+            match inst.new_discrete_states() {
+                Ok(e) => {
+                    let b = |v: bool| if v { fmi2True } else { fmi2False };
+                    out[0] = fmi2EventInfo {
+                        newDiscreteStatesNeeded: b(e.new_discrete_states_needed),
+                        terminateSimulation: b(e.terminate_simulation),
+                        nominalsOfContinuousStatesChanged: b(e.nominals_of_continuous_states_changed),
+                        valuesOfContinuousStatesChanged: b(e.values_of_continuous_states_changed),
+                        nextEventTimeDefined: b(e.next_event_time_defined),
+                        nextEventTime: e.next_event_time,
+                    };
+                    Status::Ok
+                }
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+/// `fmi2CompletedIntegratorStep`: both out arguments are written on success.
+///
+/// # Safety
+/// `c` as in [`with_instance`]; `enter_event_mode` and `terminate` NULL or writable.
+pub unsafe fn completed_integrator_step<M: Model>(
+    c: fmi2Component,
+    _no_set_prior: fmi2Boolean,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate: *mut fmi2Boolean,
+) -> fmi2Status {
+    const F: Func = Func::CompletedIntegratorStep;
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let enter = array_arg!(inst, F, slice_mut(enter_event_mode, 1), "enterEventMode", "fmi2Boolean");
+            let term = array_arg!(inst, F, slice_mut(terminate, 1), "terminateSimulation", "fmi2Boolean");
+            match inst.completed_integrator_step() {
+                Ok((e, t)) => {
+                    enter[0] = if e { fmi2True } else { fmi2False };
+                    term[0] = if t { fmi2True } else { fmi2False };
+                    Status::Ok
+                }
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+/// `fmi2SetTime`.
 ///
 /// # Safety
 /// `c` as in [`with_instance`].
-pub unsafe fn model_exchange_only<M: Model>(c: fmi2Component, name: &str) -> fmi2Status {
+pub unsafe fn set_time<M: Model>(c: fmi2Component, t: fmi2Real) -> fmi2Status {
+    // SAFETY: see the function's contract.
+    unsafe { with_instance::<M>(c, Func::SetTime, |inst| inst.set_time(t)) }
+}
+
+/// `fmi2SetContinuousStates`.
+///
+/// # Safety
+/// `c` as in [`with_instance`]; `x` NULL or `nx` readable values.
+pub unsafe fn set_continuous_states<M: Model>(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
+    const F: Func = Func::SetContinuousStates;
     // SAFETY: see the function's contract.
     unsafe {
-        with_instance::<M>(c, Func::DoStep, |inst| {
-            let why =
-                format!("this is a Model Exchange function; {} supports Co-Simulation only", M::INFO.model_identifier);
-            inst.fail_named(name, &why)
+        with_instance::<M>(c, F, |inst| {
+            let x = array_arg!(inst, F, slice(x, nx), "x", "fmi2Real");
+            inst.set_continuous_states(x)
+        })
+    }
+}
+
+/// `fmi2GetDerivatives`, `fmi2GetEventIndicators`, `fmi2GetContinuousStates`,
+/// `fmi2GetNominalsOfContinuousStates`: one output array of `n` reals.
+///
+/// # Safety
+/// `c` as in [`with_instance`]; `out` NULL or `n` writable values.
+pub unsafe fn get_real_vector<M: Model>(c: fmi2Component, f: Func, out: *mut fmi2Real, n: usize) -> fmi2Status {
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, f, |inst| {
+            let arg = match f {
+                Func::GetDerivatives => "derivatives",
+                Func::GetEventIndicators => "eventIndicators",
+                Func::GetNominalsOfContinuousStates => "x_nominal",
+                _ => "x",
+            };
+            let out = array_arg!(inst, f, slice_mut(out, n), arg, "fmi2Real");
+            match f {
+                Func::GetDerivatives => inst.get_derivatives(out),
+                Func::GetEventIndicators => inst.get_event_indicators(out),
+                Func::GetContinuousStates => inst.get_continuous_states(out),
+                Func::GetNominalsOfContinuousStates => inst.get_nominals_of_continuous_states(out),
+                _ => inst.refuse(f, "internal: not a vector getter"),
+            }
+        })
+    }
+}
+
+/// `fmi2GetDirectionalDerivative(c, vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown,
+/// dvUnknown)`: the Unknowns first, then the Knowns (the order of the header; the example
+/// of the FMI 2.0 document had them swapped, fmi-standard#867).
+///
+/// # Safety
+/// `c` as in [`with_instance`]; each array NULL or of its length.
+pub unsafe fn get_directional_derivative<M: Model>(
+    c: fmi2Component,
+    unknown_refs: *const fmi2ValueReference,
+    n_unknown: usize,
+    known_refs: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    const F: Func = Func::GetDirectionalDerivative;
+    // SAFETY: see the function's contract.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let unknowns = array_arg!(inst, F, slice(unknown_refs, n_unknown), "vUnknown_ref", "fmi2ValueReference");
+            let knowns = array_arg!(inst, F, slice(known_refs, n_known), "vKnown_ref", "fmi2ValueReference");
+            let seed = array_arg!(inst, F, slice(dv_known, n_known), "dvKnown", "fmi2Real");
+            let out = array_arg!(inst, F, slice_mut(dv_unknown, n_unknown), "dvUnknown", "fmi2Real");
+            inst.get_directional_derivative(unknowns, knowns, seed, out)
         })
     }
 }
@@ -634,15 +753,16 @@ mod tests {
 
     #[test]
     fn fmu_type_message_names_the_argument_the_expected_and_the_actual_value() {
-        let m = fmu_type_message(2);
+        let m = fmu_type_message(2, false);
         assert_eq!(
             m,
             "argument fmuType = 2 is not an fmi2Type: expected fmi2ModelExchange = 0 or fmi2CoSimulation = 1 (this FMU supports fmi2CoSimulation only)"
         );
+        assert!(fmu_type_message(2, true).ends_with("(this FMU supports both)"));
         assert!(
-            fmu_type_message(-1i32 as fmi2Type)
+            fmu_type_message(-1i32 as fmi2Type, false)
                 .starts_with("argument fmuType = 4294967295 (-1 as a signed C int) is not")
         );
-        assert!(fmu_type_message(42).starts_with("argument fmuType = 42 is not an fmi2Type"));
+        assert!(fmu_type_message(42, false).starts_with("argument fmuType = 42 is not an fmi2Type"));
     }
 }

@@ -29,7 +29,7 @@
 //! | 16 | `g` | GUID, ASCII, as in `modelDescription.xml` |
 //! | 16+`g` | 4 | `k`: length of the model identifier, `u32` |
 //! | 20+`g` | `k` | model identifier, UTF-8 |
-//! | `a` = 20+`g`+`k` | 1 | mode: 0 Instantiated, 1 InitializationMode, 2 StepComplete, 3 Terminated |
+//! | `a` = 20+`g`+`k` | 1 | mode: 0 Instantiated, 1 InitializationMode, 2 StepComplete, 3 Terminated, 4 EventMode, 5 ContinuousTimeMode |
 //! | `a`+1 | 1 | flags: bit 0 stop time defined, bit 1 model exists, bit 2 outputs stale; bits 3..7 zero |
 //! | `a`+2 | 8 | start time, `f64` (IEEE 754 binary64) |
 //! | `a`+10 | 8 | stop time, `f64` (0 when not defined) |
@@ -151,12 +151,23 @@ fn mode_code(mode: Mode) -> Option<u8> {
         Mode::InitializationMode => Some(1),
         Mode::StepComplete => Some(2),
         Mode::Terminated => Some(3),
+        Mode::EventMode => Some(4),
+        Mode::ContinuousTimeMode => Some(5),
         Mode::Error | Mode::Fatal => None,
     }
 }
 
 fn mode_of(code: u8) -> Option<Mode> {
-    [Mode::Instantiated, Mode::InitializationMode, Mode::StepComplete, Mode::Terminated].get(code as usize).copied()
+    [
+        Mode::Instantiated,
+        Mode::InitializationMode,
+        Mode::StepComplete,
+        Mode::Terminated,
+        Mode::EventMode,
+        Mode::ContinuousTimeMode,
+    ]
+    .get(code as usize)
+    .copied()
 }
 
 /// Lowercase hex of some bytes.
@@ -433,9 +444,12 @@ pub fn deserialize<M: Model>(bytes: &[u8], guid: &str) -> Result<FmuState<M>, St
     let code = r.u8("mode")?;
     let Some(mode) = mode_of(code) else {
         return Err(format!(
-            "invalid mode {code}, expected 0 (Instantiated), 1 (InitializationMode), 2 (StepComplete) or 3 (Terminated)"
+            "invalid mode {code}, expected 0 (Instantiated), 1 (InitializationMode), 2 (StepComplete), 3 (Terminated), 4 (EventMode) or 5 (ContinuousTimeMode)"
         ));
     };
+    if matches!(mode, Mode::EventMode | Mode::ContinuousTimeMode) && M::INFO.model_exchange.is_none() {
+        return Err(format!("mode {code} ({}) in a state of {id}, which supports Co-Simulation only", mode.name()));
+    }
     let flags = r.u8("flags")?;
     if flags & !FLAGS_KNOWN != 0 {
         return Err(format!("invalid flags 0x{flags:02x}: bits 3 to 7 are reserved and must be 0"));
@@ -452,7 +466,7 @@ pub fn deserialize<M: Model>(bytes: &[u8], guid: &str) -> Result<FmuState<M>, St
     let has_model = flags & FLAG_MODEL != 0;
     match (mode, has_model) {
         // (Terminated may have none: fmi2Terminate is accepted straight after instantiate.)
-        (Mode::StepComplete, false) => {
+        (Mode::StepComplete | Mode::EventMode | Mode::ContinuousTimeMode, false) => {
             return Err(format!("mode {} without a model (the flags say there is none)", mode.name()));
         }
         (Mode::Instantiated, true) => {

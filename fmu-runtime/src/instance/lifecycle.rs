@@ -10,7 +10,7 @@ impl<M: Model> Instance<M> {
     /// Logs the reason and returns `None` on failure.
     pub fn instantiate(
         name: &str,
-        co_simulation: bool,
+        interface: Interface,
         guid: &str,
         resource_location: Option<&str>,
         logger: Box<dyn Logger>,
@@ -18,6 +18,8 @@ impl<M: Model> Instance<M> {
     ) -> Option<Self> {
         let mut inst = Instance {
             name: name.to_string(),
+            interface,
+            layout: model_exchange::Layout::of::<M>(interface),
             logger,
             filter: LogFilter::new(logging_on),
             mode: Mode::Instantiated,
@@ -36,7 +38,7 @@ impl<M: Model> Instance<M> {
             guid: crate::xml::guid::<M>(),
         };
         const F: &str = "fmi2Instantiate";
-        if !co_simulation {
+        if interface == Interface::ModelExchange && M::INFO.model_exchange.is_none() {
             inst.log_error(&format!(
                 "{F}: fmuType = fmi2ModelExchange is not supported; {} is a Co-Simulation FMU (expected fmuType = fmi2CoSimulation)",
                 M::INFO.model_identifier
@@ -68,7 +70,7 @@ impl<M: Model> Instance<M> {
         inst.log(
             Status::Ok,
             Category::Events,
-            &format!("{F}: instance \"{name}\" of {} created", M::INFO.model_identifier),
+            &format!("{F}: instance \"{name}\" of {} created for {}", M::INFO.model_identifier, interface.name()),
         );
         Some(inst)
     }
@@ -93,12 +95,7 @@ impl<M: Model> Instance<M> {
 
     /// Logs a refusal, moves to the Error state (unless Fatal) and returns `fmi2Error`.
     pub(super) fn fail(&mut self, f: Func, message: &str) -> Status {
-        self.fail_named(f.name(), message)
-    }
-
-    /// [`Instance::fail`] for a function that has no [`Func`] (the Model Exchange ones).
-    pub fn fail_named(&mut self, function: &str, message: &str) -> Status {
-        self.log_error(&format!("{function}: {message}"));
+        self.log_error(&format!("{}: {message}", f.name()));
         if self.mode != Mode::Fatal {
             self.mode = Mode::Error;
         }
@@ -111,12 +108,21 @@ impl<M: Model> Instance<M> {
         self.fail(f, message)
     }
 
-    /// Checks the state machine for `f`.
+    /// Checks the state machine for `f`: the function's interface, then the state.
     pub(super) fn guard(&mut self, f: Func) -> Result<(), Status> {
-        if f.allowed() & self.mode.bit() != 0 {
+        let other_interface = f.interface().is_some_and(|i| i != self.interface);
+        if !other_interface && f.allowed() & self.mode.bit() != 0 {
             return Ok(());
         }
-        let msg = format!("not allowed in state {} (allowed in: {})", self.mode.name(), f.allowed_names());
+        let msg = match f.interface() {
+            Some(i) if other_interface => format!(
+                "a function of {} only; this instance of {} was instantiated as {}",
+                i.name(),
+                M::INFO.model_identifier,
+                self.interface.name()
+            ),
+            _ => format!("not allowed in state {} (allowed in: {})", self.mode.name(), f.allowed_names()),
+        };
         if self.mode == Mode::Fatal {
             self.log_error(&format!("{}: {msg}; the instance can only be freed", f.name()));
             return Err(Status::Error);
@@ -138,6 +144,9 @@ impl<M: Model> Instance<M> {
 
     pub fn mode(&self) -> Mode {
         self.mode
+    }
+    pub fn interface(&self) -> Interface {
+        self.interface
     }
     pub fn name(&self) -> &str {
         &self.name
@@ -244,7 +253,12 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.refresh_outputs(F) {
             return s;
         }
-        self.mode = Mode::StepComplete;
+        // Model Exchange continues in Event Mode, where the master calls
+        // fmi2NewDiscreteStates before it integrates (FMI 2.0.4 §3.2.3).
+        self.mode = match self.interface {
+            Interface::CoSimulation => Mode::StepComplete,
+            Interface::ModelExchange => Mode::EventMode,
+        };
         self.log(Status::Ok, Category::Events, &format!("{}: initialized at t = {}", F.name(), self.time));
         Status::Ok
     }

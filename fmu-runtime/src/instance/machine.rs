@@ -1,9 +1,28 @@
-//! The FMI 2.0 Co-Simulation state machine: the states ([`Mode`]), the functions
-//! ([`Func`]) and the table of the states in which each function may be called.
+//! The FMI 2.0 state machines of Co-Simulation and Model Exchange: the states ([`Mode`]),
+//! the interfaces ([`Interface`]), the functions ([`Func`]) and the table of the states in
+//! which each function may be called.
 
-/// The states of the FMI 2.0 Co-Simulation state machine this implementation can be in
-/// (`stepInProgress`, `stepFailed` and `stepCanceled` never occur: steps are synchronous
-/// and either succeed or return `fmi2Error`).
+/// The interface an instance was created for (`fmuType` of `fmi2Instantiate`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Interface {
+    ModelExchange,
+    CoSimulation,
+}
+
+impl Interface {
+    /// The `fmi2Type` name, for messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::ModelExchange => "fmi2ModelExchange",
+            Interface::CoSimulation => "fmi2CoSimulation",
+        }
+    }
+}
+
+/// The states of the FMI 2.0 state machines this implementation can be in. `StepComplete`
+/// belongs to Co-Simulation only (`stepInProgress`, `stepFailed` and `stepCanceled` never
+/// occur: steps are synchronous and either succeed or return `fmi2Error`); `EventMode` and
+/// `ContinuousTimeMode` to Model Exchange only; the others to both.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Mode {
     Instantiated,
@@ -12,6 +31,8 @@ pub enum Mode {
     Terminated,
     Error,
     Fatal,
+    EventMode,
+    ContinuousTimeMode,
 }
 
 impl Mode {
@@ -28,11 +49,21 @@ impl Mode {
             Mode::Terminated => "Terminated",
             Mode::Error => "Error",
             Mode::Fatal => "Fatal",
+            Mode::EventMode => "EventMode",
+            Mode::ContinuousTimeMode => "ContinuousTimeMode",
         }
     }
 
-    pub(super) const ALL: [Mode; 6] =
-        [Mode::Instantiated, Mode::InitializationMode, Mode::StepComplete, Mode::Terminated, Mode::Error, Mode::Fatal];
+    pub(super) const ALL: [Mode; 8] = [
+        Mode::Instantiated,
+        Mode::InitializationMode,
+        Mode::EventMode,
+        Mode::ContinuousTimeMode,
+        Mode::StepComplete,
+        Mode::Terminated,
+        Mode::Error,
+        Mode::Fatal,
+    ];
 }
 
 pub(super) const INST: u8 = Mode::Instantiated.bit();
@@ -41,10 +72,15 @@ pub(super) const STEP: u8 = Mode::StepComplete.bit();
 pub(super) const TERM: u8 = Mode::Terminated.bit();
 pub(super) const ERR: u8 = Mode::Error.bit();
 pub(super) const FATAL: u8 = Mode::Fatal.bit();
-pub(super) const ANY_BUT_FATAL: u8 = INST | INIT | STEP | TERM | ERR;
+pub(super) const EVENT: u8 = Mode::EventMode.bit();
+pub(super) const CT: u8 = Mode::ContinuousTimeMode.bit();
+pub(super) const ANY_BUT_FATAL: u8 = INST | INIT | EVENT | CT | STEP | TERM | ERR;
 
-/// The instance-level FMI functions, with the states each is allowed in (the table of
-/// FMI 2.0.4 §4.2.4, Co-Simulation).
+/// The instance-level FMI functions, with the states each is allowed in: one table for
+/// both interfaces (FMI 2.0.4 §3.2.3, Model Exchange, and §4.2.4, Co-Simulation), whose
+/// interface-specific states (`StepComplete`; `EventMode`, `ContinuousTimeMode`) never
+/// meet in one instance. A function of one interface only ([`Func::interface`]) is also
+/// refused, with that reason, in an instance of the other.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Func {
     SetDebugLogging,
@@ -78,6 +114,16 @@ pub enum Func {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetDerivatives,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetNominalsOfContinuousStates,
 }
 
 impl Func {
@@ -115,6 +161,42 @@ impl Func {
             Func::GetIntegerStatus => "fmi2GetIntegerStatus",
             Func::GetBooleanStatus => "fmi2GetBooleanStatus",
             Func::GetStringStatus => "fmi2GetStringStatus",
+            Func::EnterEventMode => "fmi2EnterEventMode",
+            Func::NewDiscreteStates => "fmi2NewDiscreteStates",
+            Func::EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
+            Func::CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
+            Func::SetTime => "fmi2SetTime",
+            Func::SetContinuousStates => "fmi2SetContinuousStates",
+            Func::GetDerivatives => "fmi2GetDerivatives",
+            Func::GetEventIndicators => "fmi2GetEventIndicators",
+            Func::GetContinuousStates => "fmi2GetContinuousStates",
+            Func::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
+        }
+    }
+
+    /// The one interface the function belongs to, or `None` for a function of both.
+    pub const fn interface(self) -> Option<Interface> {
+        match self {
+            Func::SetRealInputDerivatives
+            | Func::GetRealOutputDerivatives
+            | Func::DoStep
+            | Func::CancelStep
+            | Func::GetStatus
+            | Func::GetRealStatus
+            | Func::GetIntegerStatus
+            | Func::GetBooleanStatus
+            | Func::GetStringStatus => Some(Interface::CoSimulation),
+            Func::EnterEventMode
+            | Func::NewDiscreteStates
+            | Func::EnterContinuousTimeMode
+            | Func::CompletedIntegratorStep
+            | Func::SetTime
+            | Func::SetContinuousStates
+            | Func::GetDerivatives
+            | Func::GetEventIndicators
+            | Func::GetContinuousStates
+            | Func::GetNominalsOfContinuousStates => Some(Interface::ModelExchange),
+            _ => None,
         }
     }
 
@@ -122,7 +204,8 @@ impl Func {
     ///
     /// Deliberate deviations from the standard's table, each more permissive and each
     /// harmless: `fmi2Terminate` is also accepted in Instantiated, InitializationMode and
-    /// Terminated (libcosim#597: masters terminate after a failed set-up);
+    /// Terminated (libcosim#597: masters terminate after a failed set-up; in Model Exchange
+    /// the standard allows it in EventMode and ContinuousTimeMode);
     /// `fmi2FreeInstance` is accepted in every state including Fatal.
     ///
     /// For the FMU state functions: `fmi2GetFMUstate`, `fmi2SerializedFMUstateSize` and
@@ -138,14 +221,18 @@ impl Func {
             Func::FreeInstance => ANY_BUT_FATAL | FATAL,
             Func::SetupExperiment | Func::EnterInitializationMode => INST,
             Func::ExitInitializationMode => INIT,
-            Func::Terminate => INST | INIT | STEP | TERM,
+            Func::Terminate => INST | INIT | EVENT | CT | STEP | TERM,
             Func::Reset => ANY_BUT_FATAL,
-            Func::GetReal | Func::GetInteger | Func::GetBoolean | Func::GetString => INIT | STEP | TERM | ERR,
-            Func::SetReal | Func::SetInteger | Func::SetBoolean | Func::SetString => INST | INIT | STEP,
+            Func::GetReal | Func::GetInteger | Func::GetBoolean | Func::GetString => {
+                INIT | EVENT | CT | STEP | TERM | ERR
+            }
+            // Which variable may be set in which state is checked per variable
+            // (`Instance::check_set`): in ContinuousTimeMode continuous inputs only.
+            Func::SetReal | Func::SetInteger | Func::SetBoolean | Func::SetString => INST | INIT | EVENT | CT | STEP,
             Func::GetFmuState | Func::SerializedFmuStateSize | Func::SerializeFmuState => ANY_BUT_FATAL,
             Func::SetFmuState | Func::DeSerializeFmuState => ANY_BUT_FATAL,
             Func::FreeFmuState => ANY_BUT_FATAL | FATAL,
-            Func::GetDirectionalDerivative => INIT | STEP | TERM | ERR,
+            Func::GetDirectionalDerivative => INIT | EVENT | CT | STEP | TERM | ERR,
             Func::SetRealInputDerivatives => INST | INIT | STEP,
             Func::GetRealOutputDerivatives => STEP | TERM | ERR,
             Func::DoStep => STEP,
@@ -155,6 +242,13 @@ impl Func {
             | Func::GetIntegerStatus
             | Func::GetBooleanStatus
             | Func::GetStringStatus => STEP | TERM | ERR,
+            Func::EnterEventMode => EVENT | CT,
+            Func::NewDiscreteStates | Func::EnterContinuousTimeMode => EVENT,
+            Func::CompletedIntegratorStep | Func::SetContinuousStates => CT,
+            Func::SetTime => EVENT | CT,
+            Func::GetEventIndicators | Func::GetContinuousStates => INIT | EVENT | CT | TERM | ERR,
+            Func::GetDerivatives => EVENT | CT | TERM | ERR,
+            Func::GetNominalsOfContinuousStates => INST | EVENT | CT | TERM | ERR,
         }
     }
 

@@ -1,5 +1,5 @@
-//! One FMU instance: the FMI 2.0 Co-Simulation state machine, variable access and
-//! stepping, in safe Rust. The C ABI in [`crate::ffi`] converts pointers and delegates
+//! One FMU instance: the FMI 2.0 state machines of Co-Simulation and Model Exchange,
+//! variable access, stepping and the model equations, in safe Rust. The C ABI in [`crate::ffi`] converts pointers and delegates
 //! here.
 //!
 //! Error semantics follow the standard (FMI 2.0.4 §2.1.3): a call that returns
@@ -21,6 +21,7 @@
 //! - `lifecycle.rs`: instantiation, logging, the guard, accessors, setup/init/terminate/reset;
 //! - `values.rs`: get/set by value reference and the lazy outputs;
 //! - `step.rs`: `fmi2DoStep`;
+//! - `model_exchange.rs`: the Model Exchange functions and `fmi2GetDirectionalDerivative`;
 //! - `save_restore.rs`: the instance's side of the FMU state functions;
 //! - `fmu_state.rs`: [`FmuState`] and its serialized form (public as [`state`]);
 //! - `status.rs`: [`StatusKind`] and the status functions;
@@ -34,7 +35,8 @@ use crate::vars::Variable;
 
 pub use crate::logging::Status;
 pub use fmu_state::FmuState;
-pub use machine::{Func, Mode};
+pub use machine::{Func, Interface, Mode};
+pub use model_exchange::EventInfo;
 pub use status::StatusKind;
 
 // A child of this module: the instance is the only user of a state's internals.
@@ -44,6 +46,7 @@ pub use fmu_state as state;
 
 mod lifecycle;
 mod machine;
+mod model_exchange;
 mod save_restore;
 mod status;
 mod step;
@@ -52,6 +55,12 @@ mod values;
 /// One instance of model `M`.
 pub struct Instance<M: Model> {
     name: String,
+    /// The interface `fmi2Instantiate` asked for.
+    interface: Interface,
+    /// Model Exchange: the value references of the continuous states and of their
+    /// derivatives, in the order of the state vector, and the states' nominals (from the
+    /// variable table, once at instantiation; empty for Co-Simulation).
+    layout: model_exchange::Layout,
     logger: Box<dyn Logger>,
     filter: LogFilter,
     mode: Mode,
@@ -102,5 +111,7 @@ pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     format!("panic: {text}")
 }
 
+#[cfg(test)]
+mod me_tests;
 #[cfg(test)]
 mod tests;

@@ -93,6 +93,25 @@ impl<M: Model> Instance<M> {
         if let Err(st) = self.state_guard(F) {
             return st;
         }
+        // One FMU, two interfaces: a state of one cannot continue in an instance of the other.
+        let of_interface = match s.mode {
+            Mode::StepComplete => Some(Interface::CoSimulation),
+            Mode::EventMode | Mode::ContinuousTimeMode => Some(Interface::ModelExchange),
+            _ => None,
+        };
+        if let Some(i) = of_interface
+            && i != self.interface
+        {
+            return self.fail(
+                F,
+                &format!(
+                    "the state was saved in state {} by an instance of {}; this instance is {}",
+                    s.mode.name(),
+                    i.name(),
+                    self.interface.name()
+                ),
+            );
+        }
         self.mode = s.mode;
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;

@@ -38,6 +38,8 @@ impl Model for Toy {
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 0.1 },
         can_get_and_set_fmu_state: true,
         can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+        model_exchange: None,
     };
     const STATE_OUTPUTS: &'static [(usize, usize, usize)] = &[(X as usize, 0, 1)];
     fn variables() -> &'static [Variable] {
@@ -82,8 +84,15 @@ impl Logger for Recorder {
 fn new_toy() -> (Instance<Toy>, Log) {
     let log: Log = Arc::default();
     let guid = crate::xml::guid::<Toy>();
-    let inst = Instance::<Toy>::instantiate("toy", true, &guid, None, Box::new(Recorder(log.clone())), false)
-        .expect("instantiate");
+    let inst = Instance::<Toy>::instantiate(
+        "toy",
+        Interface::CoSimulation,
+        &guid,
+        None,
+        Box::new(Recorder(log.clone())),
+        false,
+    )
+    .expect("instantiate");
     (inst, log)
 }
 
@@ -107,6 +116,7 @@ fn in_mode(mode: Mode) -> (Instance<Toy>, Log) {
             }
         }
         Mode::Fatal => i.poison(Func::DoStep, "test"),
+        Mode::EventMode | Mode::ContinuousTimeMode => unreachable!("a Co-Simulation instance (see me_tests.rs)"),
     }
     assert_eq!(i.mode(), mode);
     (i, log)
@@ -150,7 +160,9 @@ fn allowed_states_table_is_enforced() {
         (Func::SerializeFmuState, |i| i.serialize_fmu_state(&saved().0, &mut [0; 1024])),
         (Func::DeSerializeFmuState, |i| ok_of(i.deserialize_fmu_state(&saved().1))),
     ];
-    for &mode in &Mode::ALL {
+    // The Model Exchange states cannot be reached by a Co-Simulation instance; me_tests.rs
+    // checks the table there.
+    for &mode in Mode::ALL.iter().filter(|m| !matches!(m, Mode::EventMode | Mode::ContinuousTimeMode)) {
         for (f, call) in calls {
             let (mut inst, log) = in_mode(mode);
             let status = call(&mut inst);
@@ -332,11 +344,31 @@ fn zero_and_negative_steps_are_refused() {
 #[test]
 fn wrong_guid_and_model_exchange_are_refused_with_both_values_logged() {
     let log: Log = Arc::default();
-    assert!(Instance::<Toy>::instantiate("a", true, "{nope}", None, Box::new(Recorder(log.clone())), false).is_none());
+    assert!(
+        Instance::<Toy>::instantiate(
+            "a",
+            Interface::CoSimulation,
+            "{nope}",
+            None,
+            Box::new(Recorder(log.clone())),
+            false
+        )
+        .is_none()
+    );
     let msg = last_error(&log);
     assert!(msg.contains("fmuGUID = \"{nope}\"") && msg.contains(&crate::xml::guid::<Toy>()), "{msg}");
     let guid = crate::xml::guid::<Toy>();
-    assert!(Instance::<Toy>::instantiate("a", false, &guid, None, Box::new(Recorder(log.clone())), false).is_none());
+    assert!(
+        Instance::<Toy>::instantiate(
+            "a",
+            Interface::ModelExchange,
+            &guid,
+            None,
+            Box::new(Recorder(log.clone())),
+            false
+        )
+        .is_none()
+    );
     assert!(last_error(&log).contains("fmi2ModelExchange is not supported"));
 }
 
@@ -344,10 +376,24 @@ fn wrong_guid_and_model_exchange_are_refused_with_both_values_logged() {
 fn malformed_resource_location_is_a_warning_only() {
     let log: Log = Arc::default();
     let guid = crate::xml::guid::<Toy>();
-    let i = Instance::<Toy>::instantiate("a", true, &guid, Some("::bad"), Box::new(Recorder(log.clone())), false);
+    let i = Instance::<Toy>::instantiate(
+        "a",
+        Interface::CoSimulation,
+        &guid,
+        Some("::bad"),
+        Box::new(Recorder(log.clone())),
+        false,
+    );
     assert!(i.is_some());
     assert!(log.lock().unwrap().iter().any(|e| e.0 == Status::Warning && e.1 == Category::Warning));
-    let i = Instance::<Toy>::instantiate("a", true, &guid, Some("file:///tmp/x%20y"), Box::new(Recorder(log)), false);
+    let i = Instance::<Toy>::instantiate(
+        "a",
+        Interface::CoSimulation,
+        &guid,
+        Some("file:///tmp/x%20y"),
+        Box::new(Recorder(log)),
+        false,
+    );
     assert_eq!(i.unwrap().resource_dir(), Some(std::path::Path::new("/tmp/x y")));
 }
 

@@ -1,7 +1,7 @@
 //! Variable access: `fmi2Get*` and `fmi2Set*` by value reference, with the lazy
 //! computation of outputs (and the shortcut for outputs that are copies of states).
 
-use super::machine::{INIT, INST, STEP};
+use super::machine::{CT, EVENT, INIT, INST, STEP};
 use super::*;
 use crate::vars::{Category, Causality, VarType, Variability, Variable};
 
@@ -67,7 +67,9 @@ impl<M: Model> Instance<M> {
         });
         if let Some(bad) = bad {
             let value = self.scratch[bad.vr as usize];
-            return Err(self.fail(f, &format!("output {} = {value} is not finite at t = {t}", bad.name)));
+            let what = if bad.causality == Causality::Output { "output" } else { "variable" };
+            let msg = format!("{what} {} = {value} is not finite at t = {t}", bad.name);
+            return Err(self.discard_or_fail(f, &msg));
         }
         std::mem::swap(&mut self.values, &mut self.scratch);
         Ok(())
@@ -145,9 +147,12 @@ impl<M: Model> Instance<M> {
 
     /// Checks that `v` may be set now, and that `value` is acceptable for it.
     pub(super) fn check_set(&self, v: &Variable, value: f64) -> Result<(), String> {
+        // Model Exchange: continuous inputs also in Continuous-Time Mode, tunable parameters
+        // (and discrete inputs) in Event Mode only (FMI 2.0.4 §3.2.3).
         let when = match (v.causality, v.variability) {
-            (Causality::Input, _) => INST | INIT | STEP,
-            (Causality::Parameter, Variability::Tunable) => INST | INIT | STEP,
+            (Causality::Input, Variability::Continuous) => INST | INIT | EVENT | CT | STEP,
+            (Causality::Input, _) => INST | INIT | EVENT | STEP,
+            (Causality::Parameter, Variability::Tunable) => INST | INIT | EVENT | STEP,
             (Causality::Parameter, Variability::Fixed) => INST | INIT,
             _ => 0,
         };
@@ -160,8 +165,13 @@ impl<M: Model> Instance<M> {
             ));
         }
         if when & self.mode.bit() == 0 {
+            let only = if when & (EVENT | STEP) == 0 {
+                "only before fmi2ExitInitializationMode"
+            } else {
+                "in Model Exchange only in Event Mode or before fmi2ExitInitializationMode"
+            };
             return Err(format!(
-                "{} ({} {}) cannot be set in state {} (only before fmi2ExitInitializationMode)",
+                "{} ({} {}) cannot be set in state {} ({only})",
                 v.name,
                 v.variability.as_str(),
                 v.causality.as_str(),

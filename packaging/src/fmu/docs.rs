@@ -60,7 +60,7 @@ fn depends_on(vars: &[Variable], v: &Variable) -> String {
     match (v.causality, xml::output_dependencies(vars, v)) {
         (Causality::Output, Some(d)) if d.is_empty() => "no input (states only)".to_owned(),
         (Causality::Output, Some(_)) => match v.dependencies {
-            Dependencies::Inputs(names) => {
+            Dependencies::Knowns(names) => {
                 names.iter().map(|n| format!("<code>{}</code>", escape(n))).collect::<Vec<_>>().join(", ")
             }
             _ => String::new(),

@@ -44,6 +44,8 @@ const fn info(model_identifier: &'static str, description: &'static str) -> Mode
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 60.0, tolerance: 1e-6, step_size: 0.001 },
         can_get_and_set_fmu_state: false,
         can_serialize_fmu_state: false,
+        provides_directional_derivative: false,
+        model_exchange: None,
     }
 }
 
@@ -112,7 +114,7 @@ pub fn table_from_xml(xml: &str) -> Result<Vec<Variable>, String> {
         v.min = num("min")?;
         v.max = num("max")?;
         v.dependencies =
-            if causality == Causality::Output { Dependencies::StatesOnly } else { Dependencies::NotApplicable };
+            if causality == Causality::Output { Dependencies::NoKnowns } else { Dependencies::NotApplicable };
         out.push(v);
     }
     Ok(out)

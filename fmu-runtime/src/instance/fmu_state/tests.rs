@@ -8,7 +8,7 @@ use std::sync::{Arc, Mutex};
 
 use super::*;
 use crate::ffi::{self, fmi2Component, fmi2FMUstate};
-use crate::instance::{Func, Instance, Mode, Status};
+use crate::instance::{Func, Instance, Interface, Mode, Status};
 use crate::logging::Logger;
 use crate::vars::{Category, DefaultExperiment, ModelInfo, VarType, Variability, Variable, numbered};
 
@@ -62,6 +62,8 @@ const fn info(v: u8) -> ModelInfo {
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, tolerance: 1e-6, step_size: 0.1 },
         can_get_and_set_fmu_state: v != 2,
         can_serialize_fmu_state: v != 2 && v != 4,
+        provides_directional_derivative: false,
+        model_exchange: None,
     }
 }
 
@@ -121,8 +123,9 @@ impl Logger for Recorder {
 fn fresh<M: Model>() -> (Instance<M>, Log) {
     let log: Log = Arc::default();
     let guid = crate::xml::guid::<M>();
-    let inst = Instance::<M>::instantiate("osc", true, &guid, None, Box::new(Recorder(log.clone())), true)
-        .expect("instantiate");
+    let inst =
+        Instance::<M>::instantiate("osc", Interface::CoSimulation, &guid, None, Box::new(Recorder(log.clone())), true)
+            .expect("instantiate");
     (inst, log)
 }
 
@@ -515,7 +518,8 @@ fn crafted_bytes_are_refused_field_by_field() {
         (craft(&|b| b[8..12].copy_from_slice(&2u32.to_le_bytes())), "wrong format version 2"),
         (craft(&|b| b[l.guid + 1] = if b[l.guid + 1] == b'0' { b'1' } else { b'0' }), "wrong GUID {"),
         (craft(&|b| b[58..61].copy_from_slice(b"Tic")), "wrong model: the bytes hold a state of Tic"),
-        (craft(&|b| b[l.mode] = 4), "invalid mode 4, expected 0 (Instantiated)"),
+        (craft(&|b| b[l.mode] = 4), "mode 4 (EventMode) in a state of Osc, which supports Co-Simulation only"),
+        (craft(&|b| b[l.mode] = 6), "invalid mode 6, expected 0 (Instantiated)"),
         (craft(&|b| b[l.flags] |= 0x10), "invalid flags 0x13"),
         (craft(&|b| put_f64(b, l.time, f64::NAN)), "time = NaN is not finite"),
         (
