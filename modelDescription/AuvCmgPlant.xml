@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AuvCmgPlant" guid="{dfde1b2f-d437-4292-be70-71d21b24287f}" description="REMUS-class AUV in 6 DOF (Prestero hydrodynamics, metacentric restoring moment, disturbances, time-varying inertia) with an internal pyramid cluster of four single-gimbal control moment gyros" author="auv-cmg-fmu developers" version="0.1.0" copyright="auv-cmg-fmu developers" license="MIT OR Apache-2.0" generationTool="auv-cmg-fmu 0.1.0 (fmu-runtime)" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="AuvCmgPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="AuvCmgPlant" guid="{45c3175f-2f27-f4b9-4162-c2e46678d99a}" description="REMUS-class AUV in 6 DOF (Prestero hydrodynamics, metacentric restoring moment, disturbances, time-varying inertia) with an internal pyramid cluster of four single-gimbal control moment gyros" author="auv-cmg-fmu developers" version="0.1.0" copyright="auv-cmg-fmu developers" license="MIT OR Apache-2.0" generationTool="auv-cmg-fmu 0.1.0 (fmu-runtime)" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="3">
+  <ModelExchange modelIdentifier="AuvCmgPlant" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="AuvCmgPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -37,6 +38,13 @@
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Errors: calls that return fmi2Error or fmi2Fatal, with the reason"/>
@@ -71,13 +79,13 @@
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta1[1]" valueReference="8" description="Position north (earth frame, NED)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta1[2]" valueReference="9" description="Position east (earth frame, NED)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta1[3]" valueReference="10" description="Position down (earth frame, NED)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="q[1]" valueReference="11" description="Attitude quaternion xi1 (body to earth, scalar last)" causality="output" variability="continuous" initial="calculated">
       <Real/>
@@ -101,13 +109,13 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="nu2[1]" valueReference="18" description="Roll rate p (body frame)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real unit="rad/s" displayUnit="deg/s" nominal="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="nu2[2]" valueReference="19" description="Pitch rate q (body frame)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real unit="rad/s" displayUnit="deg/s" nominal="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="nu2[3]" valueReference="20" description="Yaw rate r (body frame)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real unit="rad/s" displayUnit="deg/s" nominal="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="delta[1]" valueReference="21" description="Gimbal angle 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
@@ -448,6 +456,57 @@
     <ScalarVariable name="stuck[4]" valueReference="133" description="Gimbal 4 stuck: its applied rate is 0 whatever the command" causality="parameter" variability="tunable" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="der(eta1[1])" valueReference="134" description="d/dt of eta1[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="9"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(eta1[2])" valueReference="135" description="d/dt of eta1[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(eta1[3])" valueReference="136" description="d/dt of eta1[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="11"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q[1])" valueReference="137" description="d/dt of q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q[2])" valueReference="138" description="d/dt of q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="13"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q[3])" valueReference="139" description="d/dt of q[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="14"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q[4])" valueReference="140" description="d/dt of q[4]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(nu1[1])" valueReference="141" description="d/dt of nu1[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="16"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(nu1[2])" valueReference="142" description="d/dt of nu1[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="17"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(nu1[3])" valueReference="143" description="d/dt of nu1[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(nu2[1])" valueReference="144" description="d/dt of nu2[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="19"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(nu2[2])" valueReference="145" description="d/dt of nu2[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(nu2[3])" valueReference="146" description="d/dt of nu2[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="21"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(delta[1])" valueReference="147" description="d/dt of delta[1], the applied gimbal rate 1" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="22"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(delta[2])" valueReference="148" description="d/dt of delta[2], the applied gimbal rate 2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="23"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(delta[3])" valueReference="149" description="d/dt of delta[3], the applied gimbal rate 3" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="24"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(delta[4])" valueReference="150" description="d/dt of delta[4], the applied gimbal rate 4" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="25"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -468,15 +527,15 @@
       <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="33" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="26" dependencies="12 13 14 15" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="27" dependencies="12 13 14 15" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="12 13 14 15" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="29" dependencies="22 23 24 25" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="22 23 24 25" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="22 23 24 25" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="32" dependencies="1 2 3 4 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="1 2 3 4 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="1 2 3 4 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="35" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="36" dependencies="2" dependenciesKind="dependent"/>
       <Unknown index="37" dependencies="3" dependenciesKind="dependent"/>
@@ -484,11 +543,30 @@
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
+      <Unknown index="42" dependencies="22 23 24 25" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="12 13 14 15 19 20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="12 13 14 15 19 20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="12 13 14 15 19 20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="135" dependencies="12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="136" dependencies="12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="137" dependencies="12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="138" dependencies="12 13 14 15 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="139" dependencies="12 13 14 15 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="140" dependencies="12 13 14 15 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="141" dependencies="12 13 14 15 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="142" dependencies="5 16 17 18 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="143" dependencies="1 2 3 4 8 16 17 18 19 20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="144" dependencies="1 2 3 4 7 12 13 14 15 16 17 18 19 20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="145" dependencies="1 2 3 4 6 12 13 14 15 19 20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="146" dependencies="1 2 3 4 7 12 13 14 15 16 17 18 19 20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="147" dependencies="1 2 3 4 8 16 17 18 19 20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="148" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="149" dependencies="2" dependenciesKind="dependent"/>
+      <Unknown index="150" dependencies="3" dependenciesKind="dependent"/>
+      <Unknown index="151" dependencies="4" dependenciesKind="dependent"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="9" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
       <Unknown index="10" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
@@ -527,6 +605,23 @@
       <Unknown index="43" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
       <Unknown index="44" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
       <Unknown index="45" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="135" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="136" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="137" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="138" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="139" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="140" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="141" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="142" dependencies="5 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="143" dependencies="1 2 3 4 8 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="144" dependencies="1 2 3 4 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="145" dependencies="1 2 3 4 6 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="146" dependencies="1 2 3 4 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="147" dependencies="1 2 3 4 8 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="148" dependencies="1 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="149" dependencies="2 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="150" dependencies="3 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="151" dependencies="4 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,24 +1,74 @@
 //! The plant as an FMI model: the glue between the variable table and [`crate::physics`].
 
 use fmu_runtime::Model;
-use fmu_runtime::vars::{DefaultExperiment, ModelInfo, Variable};
+use fmu_runtime::vars::{DefaultExperiment, ModelExchangeInfo, ModelInfo, Variable};
 
 use crate::physics::{self, Inputs, NX, Params};
 use crate::variables::{self as v, VARIABLES};
 
-/// The AUV + CMG plant: its 17 states. Everything else lives in the runtime's values.
+/// Number of model states: the 17 continuous states and the 3 latched signs of `nu2`.
+pub const NS: usize = NX + 3;
+
+/// The AUV + CMG plant: its 17 continuous states and its 3 discrete ones, the signs of
+/// `nu2` that multiply `c_sig` in the disturbance (docs/MODEL.md §1.11). Everything else
+/// lives in the runtime's values.
+///
+/// The latched signs: in Co-Simulation they are `sign0(nu2)` of the state at the
+/// communication point (set after every step), so the outputs equal those computed from
+/// `sign0(nu2)` directly, and the steps, which evaluate `sign0` at every RK4 stage, do not
+/// read them; in Model Exchange they change only in Event Mode (`fmi2NewDiscreteStates`),
+/// where the event indicators put the master.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plant {
-    x: [f64; NX],
+    /// `[x (17 continuous states, layout at physics::NX), sgn (3 latched signs)]`.
+    s: [f64; NS],
     /// The parameters, read from the values when built and on `parameters_changed`.
     p: Params,
 }
 
-/// Names of the 17 states, for error messages.
-pub const STATE_NAMES: [&str; NX] = [
-    "eta1[1]", "eta1[2]", "eta1[3]", "q[1]", "q[2]", "q[3]", "q[4]", "nu1[1]", "nu1[2]", "nu1[3]", "nu2[1]", "nu2[2]",
-    "nu2[3]", "delta[1]", "delta[2]", "delta[3]", "delta[4]",
+/// Names of the 20 model states, for error messages.
+pub const STATE_NAMES: [&str; NS] = [
+    "eta1[1]",
+    "eta1[2]",
+    "eta1[3]",
+    "q[1]",
+    "q[2]",
+    "q[3]",
+    "q[4]",
+    "nu1[1]",
+    "nu1[2]",
+    "nu1[3]",
+    "nu2[1]",
+    "nu2[2]",
+    "nu2[3]",
+    "delta[1]",
+    "delta[2]",
+    "delta[3]",
+    "delta[4]",
+    "sign(nu2[1])",
+    "sign(nu2[2])",
+    "sign(nu2[3])",
 ];
+
+impl Plant {
+    /// The continuous states.
+    pub fn x(&self) -> &[f64; NX] {
+        self.s.first_chunk::<NX>().expect("NX < NS")
+    }
+    fn x_mut(&mut self) -> &mut [f64; NX] {
+        self.s.first_chunk_mut::<NX>().expect("NX < NS")
+    }
+    /// The latched signs of `nu2`.
+    pub fn sgn(&self) -> &[f64; 3] {
+        self.s.last_chunk::<3>().expect("3 < NS")
+    }
+    fn from_state(x: [f64; NX], p: Params) -> Self {
+        let mut s = [0.0; NS];
+        s[..NX].copy_from_slice(&x);
+        s[NX..].copy_from_slice(&physics::latch_sign(&x));
+        Plant { s, p }
+    }
+}
 
 use fmu_runtime::vars::array_at as arr;
 
@@ -122,8 +172,9 @@ impl Model for Plant {
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 60.0, tolerance: 1e-6, step_size: 0.001 },
         can_get_and_set_fmu_state: true,
         can_serialize_fmu_state: true,
-        provides_directional_derivative: false,
-        model_exchange: None,
+        provides_directional_derivative: true,
+        // One event indicator per axis of the sign disturbance (docs/MODEL.md §1.11).
+        model_exchange: Some(ModelExchangeInfo { number_of_event_indicators: 3 }),
     };
     // This project's magic numbers, the same for both of its FMUs (the GUID tells their
     // states apart): "AUVCMGFM" marks a live instance, "AUVCMGST" an FMU state.
@@ -147,7 +198,7 @@ impl Model for Plant {
     }
 
     fn new(values: &[f64], _start_time: f64) -> Result<Self, String> {
-        Ok(Plant { x: initial_state(values)?, p: params_from(values) })
+        Ok(Plant::from_state(initial_state(values)?, params_from(values)))
     }
 
     fn do_step(&mut self, values: &[f64], t: f64, h: f64) -> Result<(), String> {
@@ -156,26 +207,19 @@ impl Model for Plant {
         // communication step fails at once instead of hanging the host.
         fmu_runtime::substeps::check_substeps(h, h_max, "h_max")?;
         let u = inputs_from(values);
-        physics::advance(&self.p, t, &mut self.x, &u, h, h_max);
+        let p = self.p;
+        physics::advance(&p, t, self.x_mut(), &u, h, h_max);
+        let sgn = physics::latch_sign(self.x());
+        self.s[NX..].copy_from_slice(&sgn);
         Ok(())
     }
 
     fn outputs(&self, values: &mut [f64], t: f64) {
         let u = inputs_from(values);
-        let o = physics::outputs(&self.p, t, &self.x, &u);
-        let x = &self.x;
-        values[v::ETA1..v::ETA1 + 3].copy_from_slice(&x[physics::I_POS..physics::I_POS + 3]);
-        values[v::Q..v::Q + 4].copy_from_slice(&x[physics::I_QUAT..physics::I_QUAT + 4]);
-        values[v::NU1..v::NU1 + 3].copy_from_slice(&x[physics::I_NU1..physics::I_NU1 + 3]);
-        values[v::NU2..v::NU2 + 3].copy_from_slice(&x[physics::I_NU2..physics::I_NU2 + 3]);
-        values[v::DELTA..v::DELTA + 4].copy_from_slice(&x[physics::I_DELTA..physics::I_DELTA + 4]);
-        values[v::EULER..v::EULER + 3].copy_from_slice(&o.euler);
-        values[v::H_CMG..v::H_CMG + 3].copy_from_slice(&o.h_cmg);
-        values[v::TAU_CMG..v::TAU_CMG + 3].copy_from_slice(&o.tau_cmg);
-        values[v::DELTA_DOT..v::DELTA_DOT + 4].copy_from_slice(&o.delta_dot);
-        values[v::D..v::D + 3].copy_from_slice(&o.d);
-        values[v::SING_MEASURE] = o.sing_measure;
-        values[v::L_EARTH..v::L_EARTH + 3].copy_from_slice(&o.l_earth);
+        let o = physics::outputs_with_sign(&self.p, t, self.x(), &u, self.sgn());
+        let dx = physics::me_derivatives(&self.p, t, self.x(), &u, self.sgn());
+        values[v::DER..v::DER + NX].copy_from_slice(&dx);
+        write_outputs(values, self.x(), &o);
     }
 
     fn parameters_changed(&mut self, values: &[f64]) {
@@ -183,12 +227,60 @@ impl Model for Plant {
     }
 
     fn states(&self) -> &[f64] {
-        &self.x
+        &self.s
     }
 
     fn set_states(&mut self, states: &[f64]) {
-        self.x.copy_from_slice(states);
+        self.s.copy_from_slice(states);
     }
+
+    fn continuous_states(&self) -> &[f64] {
+        self.x()
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        self.s[..NX].copy_from_slice(x);
+    }
+
+    fn event_indicators(&self, _values: &[f64], _t: f64, z: &mut [f64]) {
+        z.copy_from_slice(&physics::me_event_indicators(&self.p, self.x(), self.sgn()));
+    }
+
+    fn update_discrete_states(&mut self, _values: &[f64], _t: f64) -> bool {
+        let new = physics::latch_sign(self.x());
+        let changed = new.iter().zip(self.sgn()).any(|(a, b)| a.to_bits() != b.to_bits());
+        self.s[NX..].copy_from_slice(&new);
+        changed
+    }
+
+    fn directional_derivative(&self, values: &[f64], t: f64, seed: &[f64], tangent: &mut [f64]) {
+        let u = inputs_from(values);
+        let du = inputs_from(seed);
+        let mut dx = [0.0; NX];
+        for &(v0, i0, n) in Self::STATE_OUTPUTS {
+            dx[i0..i0 + n].copy_from_slice(&seed[v0..v0 + n]);
+        }
+        let jvp = physics::me_jvp(&self.p, t, self.x(), &u, self.sgn(), &dx, &du);
+        tangent[v::DER..v::DER + NX].copy_from_slice(&jvp.tangent.derivatives);
+        write_outputs(tangent, &dx, &jvp.tangent.outputs);
+    }
+}
+
+/// Writes the outputs (the states and the derived quantities `o`) into `values`; used for
+/// the values and, with the tangents, for the directional derivatives.
+fn write_outputs(values: &mut [f64], x: &[f64; NX], o: &physics::Outputs) {
+    values[v::ETA1..v::ETA1 + 3].copy_from_slice(&x[physics::I_POS..physics::I_POS + 3]);
+    values[v::Q..v::Q + 4].copy_from_slice(&x[physics::I_QUAT..physics::I_QUAT + 4]);
+    values[v::NU1..v::NU1 + 3].copy_from_slice(&x[physics::I_NU1..physics::I_NU1 + 3]);
+    values[v::NU2..v::NU2 + 3].copy_from_slice(&x[physics::I_NU2..physics::I_NU2 + 3]);
+    values[v::DELTA..v::DELTA + 4].copy_from_slice(&x[physics::I_DELTA..physics::I_DELTA + 4]);
+    values[v::EULER..v::EULER + 3].copy_from_slice(&o.euler);
+    values[v::H_CMG..v::H_CMG + 3].copy_from_slice(&o.h_cmg);
+    values[v::TAU_CMG..v::TAU_CMG + 3].copy_from_slice(&o.tau_cmg);
+    values[v::DELTA_DOT..v::DELTA_DOT + 4].copy_from_slice(&o.delta_dot);
+    values[v::D..v::D + 3].copy_from_slice(&o.d);
+    values[v::SING_MEASURE] = o.sing_measure;
+    values[v::L_EARTH..v::L_EARTH + 3].copy_from_slice(&o.l_earth);
 }
 
 #[cfg(test)]
@@ -216,7 +308,7 @@ mod tests {
                 covered += 1;
             }
         }
-        assert_eq!(covered, physics::NX, "every state is an output");
+        assert_eq!(covered, physics::NX, "every continuous state is an output");
     }
 
     #[test]
@@ -278,14 +370,14 @@ mod tests {
         for k in 0..10 {
             plant.do_step(&values, k as f64 * h, h).unwrap();
         }
-        let before = plant.x;
+        let before = *plant.x();
         values[v::STUCK] = 1.0; // fault injected at t = 0.1 s
         plant.parameters_changed(&values); // what the runtime does after a parameter is set
         for k in 10..20 {
             plant.do_step(&values, k as f64 * h, h).unwrap();
         }
-        assert_eq!(plant.x[physics::I_DELTA].to_bits(), before[physics::I_DELTA].to_bits());
-        assert!(plant.x[physics::I_DELTA + 1] < before[physics::I_DELTA + 1]);
+        assert_eq!(plant.x()[physics::I_DELTA].to_bits(), before[physics::I_DELTA].to_bits());
+        assert!(plant.x()[physics::I_DELTA + 1] < before[physics::I_DELTA + 1]);
         plant.outputs(&mut values, 0.2);
         assert_eq!(values[v::DELTA_DOT..v::DELTA_DOT + 4], [0.0, -0.3, 0.4, -0.5]);
         let p = params_from(&values);
@@ -332,9 +424,36 @@ mod tests {
                 assert_eq!(VARIABLES[start + k].name, format!("{base}[{}]", k + 1));
             }
         }
-        for (i, name) in STATE_NAMES.iter().enumerate() {
-            let _ = i;
-            assert!(VARIABLES.iter().any(|w| w.name == *name), "{name}");
+        // The continuous states are variables, in the order of their derivatives; the
+        // latched signs are not variables (the output d shows them, times c_sig).
+        for (i, name) in STATE_NAMES[..NX].iter().enumerate() {
+            let der = &VARIABLES[v::DER + i];
+            assert_eq!((der.name, der.derivative_of), (format!("der({name})").as_str(), Some(*name)));
         }
+        for name in &STATE_NAMES[NX..] {
+            assert!(!VARIABLES.iter().any(|w| w.name == *name), "{name}");
+        }
+    }
+
+    /// The model's Model Exchange view of the state: the continuous states are the first 17
+    /// model states; a step in Co-Simulation leaves the latch at `sign0(nu2)`, which the
+    /// outputs use, so the disturbance output is `c_sig sign0(nu2) + a_d sin(w_d t)` as before.
+    #[test]
+    fn co_simulation_keeps_the_latch_at_the_sign_of_the_rates() {
+        let values = v::with_set(fmu_runtime::start_values::<Plant>(), v::CASE2);
+        let mut values = values;
+        values[v::DELTA_DOT_CMD..v::DELTA_DOT_CMD + 4].copy_from_slice(&[0.3, -0.2, 0.1, 0.4]);
+        let mut plant = Plant::new(&values, 0.0).unwrap();
+        assert_eq!(plant.sgn(), &[0.0; 3], "at rest");
+        for k in 0..50 {
+            plant.do_step(&values, k as f64 * 0.01, 0.01).unwrap();
+            let nu2 = &plant.x()[physics::I_NU2..physics::I_NU2 + 3];
+            assert_eq!(plant.sgn().map(f64::to_bits), [0, 1, 2].map(|i| physics::sign0(nu2[i]).to_bits()));
+        }
+        assert_eq!(plant.continuous_states(), &plant.states()[..NX]);
+        let mut with = values.clone();
+        plant.outputs(&mut with, 0.5);
+        let o = physics::outputs(&plant.p, 0.5, plant.x(), &inputs_from(&values));
+        assert_eq!(with[v::D..v::D + 3].iter().map(|x| x.to_bits()).collect::<Vec<_>>(), o.d.map(f64::to_bits));
     }
 }

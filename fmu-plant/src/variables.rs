@@ -13,14 +13,108 @@ const NMS: Option<&str> = Some("N.m.s");
 const M: Option<&str> = Some("m");
 const MS: Option<&str> = Some("m/s");
 const KGM2: Option<&str> = Some("kg.m2");
+const PER_S: Option<&str> = Some("1/s");
+const MS2: Option<&str> = Some("m/s2");
+const RADS2: Option<&str> = Some("rad/s2");
 
 /// `acos(1/sqrt(3))`, the skew angle of the pyramid, to the last bit of the `libm` value
 /// (checked by a test against `physics::default_beta`).
 pub const BETA: f64 = 0.955_316_618_124_509_2;
 
-/// The gimbal-rate command inputs: `tau_cmg` depends on all four (direct feedthrough), the
-/// applied rate `delta_dot[k]` on its own gimbal's command only.
-const CMD: &[&str] = &["delta_dot_cmd[1]", "delta_dot_cmd[2]", "delta_dot_cmd[3]", "delta_dot_cmd[4]"];
+// ---- dependencies (ModelStructure: Knowns are the inputs and the 17 continuous states) ----
+// Each list is what the equations of docs/MODEL.md §1 make the variable depend on, for
+// generic values of the parameters (a coefficient that is 0 in a preset removes nothing
+// from the lists). The Model Exchange derivatives use the unit quaternion q/|q| (§1.11),
+// so whatever reads the attitude depends on all four components. `tests/tests/
+// dependencies.rs` checks every list against the exact directional derivatives: zero
+// exactly where no dependency is declared, and non-zero somewhere where one is.
+
+const QUAT: &[&str] = &["q[1]", "q[2]", "q[3]", "q[4]"];
+const GIMBALS: &[&str] = &["delta[1]", "delta[2]", "delta[3]", "delta[4]"];
+/// `-J0 C(delta) delta_dot`: all four gimbal angles and commands (direct feedthrough; the
+/// applied rate `delta_dot[k]` depends on its own gimbal's command only).
+const TAU_CMG_DEPS: &[&str] = &[
+    "delta[1]",
+    "delta[2]",
+    "delta[3]",
+    "delta[4]",
+    "delta_dot_cmd[1]",
+    "delta_dot_cmd[2]",
+    "delta_dot_cmd[3]",
+    "delta_dot_cmd[4]",
+];
+/// `E(q) (I(t) nu2 + H(delta))`.
+const L_EARTH_DEPS: &[&str] =
+    &["q[1]", "q[2]", "q[3]", "q[4]", "nu2[1]", "nu2[2]", "nu2[3]", "delta[1]", "delta[2]", "delta[3]", "delta[4]"];
+/// `E(q/|q|) nu1`.
+const DER_ETA1: &[&str] = &["q[1]", "q[2]", "q[3]", "q[4]", "nu1[1]", "nu1[2]", "nu1[3]"];
+/// `1/2 Omega(nu2) q + K_Q (1 - |q|^2) q`.
+const DER_Q: &[&str] = &["q[1]", "q[2]", "q[3]", "q[4]", "nu2[1]", "nu2[2]", "nu2[3]"];
+/// Surge: the mass matrix couples `u` with nothing; `X` and `-m (nu2 x nu1)_x` read
+/// `u, v, w, q, r` and the thrust.
+const DER_U: &[&str] = &["nu1[1]", "nu1[2]", "nu1[3]", "nu2[2]", "nu2[3]", "tau_u"];
+/// Roll: `p` alone in the mass matrix; `K` (drag, restoring through `E32`), the
+/// gyroscopic term `-(nu2 x (I nu2 + H))_x`, the CMG torque and `I'(t) p`.
+const DER_P: &[&str] = &[
+    "q[1]",
+    "q[2]",
+    "q[3]",
+    "q[4]",
+    "nu2[1]",
+    "nu2[2]",
+    "nu2[3]",
+    "delta[1]",
+    "delta[2]",
+    "delta[3]",
+    "delta[4]",
+    "delta_dot_cmd[1]",
+    "delta_dot_cmd[2]",
+    "delta_dot_cmd[3]",
+    "delta_dot_cmd[4]",
+    "d_ext[1]",
+];
+/// Sway and yaw, coupled in the mass matrix (`Y_rd`, `N_vd`): `Y` and `N` (no restoring
+/// term), gyroscopic and CMG torques about z.
+const DER_VR: &[&str] = &[
+    "nu1[1]",
+    "nu1[2]",
+    "nu1[3]",
+    "nu2[1]",
+    "nu2[2]",
+    "nu2[3]",
+    "delta[1]",
+    "delta[2]",
+    "delta[3]",
+    "delta[4]",
+    "delta_dot_cmd[1]",
+    "delta_dot_cmd[2]",
+    "delta_dot_cmd[3]",
+    "delta_dot_cmd[4]",
+    "d_ext[3]",
+];
+/// Heave and pitch, coupled in the mass matrix (`Z_qd`, `M_wd`): `Z` and `M` (restoring
+/// through `E31`), gyroscopic and CMG torques about y.
+const DER_WQ: &[&str] = &[
+    "q[1]",
+    "q[2]",
+    "q[3]",
+    "q[4]",
+    "nu1[1]",
+    "nu1[2]",
+    "nu1[3]",
+    "nu2[1]",
+    "nu2[2]",
+    "nu2[3]",
+    "delta[1]",
+    "delta[2]",
+    "delta[3]",
+    "delta[4]",
+    "delta_dot_cmd[1]",
+    "delta_dot_cmd[2]",
+    "delta_dot_cmd[3]",
+    "delta_dot_cmd[4]",
+    "d_ext[2]",
+];
 
 const fn coef(name: &'static str, start: f64, description: &'static str) -> Variable {
     Variable::parameter(name, Tunable, start, None, description)
@@ -61,9 +155,9 @@ const RAW: &[Variable] = &[
     Variable::input("d_ext[2]", 0.0, NM, "Extra external torque about body y, added to d(t)"),
     Variable::input("d_ext[3]", 0.0, NM, "Extra external torque about body z, added to d(t)"),
     // ---- outputs: states ----
-    Variable::output("eta1[1]", M, "Position north (earth frame, NED)"),
-    Variable::output("eta1[2]", M, "Position east (earth frame, NED)"),
-    Variable::output("eta1[3]", M, "Position down (earth frame, NED)"),
+    Variable::output("eta1[1]", M, "Position north (earth frame, NED)").nominal(10.0),
+    Variable::output("eta1[2]", M, "Position east (earth frame, NED)").nominal(10.0),
+    Variable::output("eta1[3]", M, "Position down (earth frame, NED)").nominal(10.0),
     Variable::output("q[1]", None, "Attitude quaternion xi1 (body to earth, scalar last)"),
     Variable::output("q[2]", None, "Attitude quaternion xi2 (body to earth, scalar last)"),
     Variable::output("q[3]", None, "Attitude quaternion xi3 (body to earth, scalar last)"),
@@ -71,23 +165,26 @@ const RAW: &[Variable] = &[
     Variable::output("nu1[1]", MS, "Surge velocity u (body frame)"),
     Variable::output("nu1[2]", MS, "Sway velocity v (body frame)"),
     Variable::output("nu1[3]", MS, "Heave velocity w (body frame)"),
-    Variable::output("nu2[1]", RADS, "Roll rate p (body frame)").display("deg/s"),
-    Variable::output("nu2[2]", RADS, "Pitch rate q (body frame)").display("deg/s"),
-    Variable::output("nu2[3]", RADS, "Yaw rate r (body frame)").display("deg/s"),
+    Variable::output("nu2[1]", RADS, "Roll rate p (body frame)").nominal(0.1).display("deg/s"),
+    Variable::output("nu2[2]", RADS, "Pitch rate q (body frame)").nominal(0.1).display("deg/s"),
+    Variable::output("nu2[3]", RADS, "Yaw rate r (body frame)").nominal(0.1).display("deg/s"),
     Variable::output("delta[1]", RAD, "Gimbal angle 1").display("deg"),
     Variable::output("delta[2]", RAD, "Gimbal angle 2").display("deg"),
     Variable::output("delta[3]", RAD, "Gimbal angle 3").display("deg"),
     Variable::output("delta[4]", RAD, "Gimbal angle 4").display("deg"),
     // ---- outputs: derived ----
-    Variable::output("euler[1]", RAD, "Roll angle phi = atan2(E32, E33)").display("deg"),
-    Variable::output("euler[2]", RAD, "Pitch angle theta = -asin(E31)").display("deg"),
-    Variable::output("euler[3]", RAD, "Yaw angle psi = atan2(E21, E11)").display("deg"),
-    Variable::output("h_cmg[1]", NMS, "CMG cluster angular momentum H, body x"),
-    Variable::output("h_cmg[2]", NMS, "CMG cluster angular momentum H, body y"),
-    Variable::output("h_cmg[3]", NMS, "CMG cluster angular momentum H, body z"),
-    Variable::output("tau_cmg[1]", NM, "CMG torque on the vehicle -J0 C(delta) delta_dot, body x").depends_on(CMD),
-    Variable::output("tau_cmg[2]", NM, "CMG torque on the vehicle -J0 C(delta) delta_dot, body y").depends_on(CMD),
-    Variable::output("tau_cmg[3]", NM, "CMG torque on the vehicle -J0 C(delta) delta_dot, body z").depends_on(CMD),
+    Variable::output("euler[1]", RAD, "Roll angle phi = atan2(E32, E33)").display("deg").depends_on(QUAT),
+    Variable::output("euler[2]", RAD, "Pitch angle theta = -asin(E31)").display("deg").depends_on(QUAT),
+    Variable::output("euler[3]", RAD, "Yaw angle psi = atan2(E21, E11)").display("deg").depends_on(QUAT),
+    Variable::output("h_cmg[1]", NMS, "CMG cluster angular momentum H, body x").depends_on(GIMBALS),
+    Variable::output("h_cmg[2]", NMS, "CMG cluster angular momentum H, body y").depends_on(GIMBALS),
+    Variable::output("h_cmg[3]", NMS, "CMG cluster angular momentum H, body z").depends_on(GIMBALS),
+    Variable::output("tau_cmg[1]", NM, "CMG torque on the vehicle -J0 C(delta) delta_dot, body x")
+        .depends_on(TAU_CMG_DEPS),
+    Variable::output("tau_cmg[2]", NM, "CMG torque on the vehicle -J0 C(delta) delta_dot, body y")
+        .depends_on(TAU_CMG_DEPS),
+    Variable::output("tau_cmg[3]", NM, "CMG torque on the vehicle -J0 C(delta) delta_dot, body z")
+        .depends_on(TAU_CMG_DEPS),
     Variable::output("delta_dot[1]", RADS, "Applied gimbal rate 1 (after dead zone, clamp, effectiveness, stuck)")
         .display("deg/s")
         .depends_on(&["delta_dot_cmd[1]"]),
@@ -103,10 +200,14 @@ const RAW: &[Variable] = &[
     Variable::output("d[1]", NM, "Disturbance d(t) about body x (without d_ext)"),
     Variable::output("d[2]", NM, "Disturbance d(t) about body y (without d_ext)"),
     Variable::output("d[3]", NM, "Disturbance d(t) about body z (without d_ext)"),
-    Variable::output("sing_measure", None, "Singular measure det(C C^T) of the CMG Jacobian (0 at a singularity)"),
-    Variable::output("l_earth[1]", NMS, "Total angular momentum R(q)(I nu2 + H), earth x (rigid-body inertia only)"),
-    Variable::output("l_earth[2]", NMS, "Total angular momentum R(q)(I nu2 + H), earth y (rigid-body inertia only)"),
-    Variable::output("l_earth[3]", NMS, "Total angular momentum R(q)(I nu2 + H), earth z (rigid-body inertia only)"),
+    Variable::output("sing_measure", None, "Singular measure det(C C^T) of the CMG Jacobian (0 at a singularity)")
+        .depends_on(GIMBALS),
+    Variable::output("l_earth[1]", NMS, "Total angular momentum R(q)(I nu2 + H), earth x (rigid-body inertia only)")
+        .depends_on(L_EARTH_DEPS),
+    Variable::output("l_earth[2]", NMS, "Total angular momentum R(q)(I nu2 + H), earth y (rigid-body inertia only)")
+        .depends_on(L_EARTH_DEPS),
+    Variable::output("l_earth[3]", NMS, "Total angular momentum R(q)(I nu2 + H), earth z (rigid-body inertia only)")
+        .depends_on(L_EARTH_DEPS),
     // ---- rigid body ----
     Variable::parameter("m", Tunable, 30.48, Some("kg"), "Vehicle mass").range(Some(1e-6), None),
     Variable::parameter("Ix", Tunable, 0.177, KGM2, "Rigid-body roll inertia (constant part)").range(Some(1e-9), None),
@@ -284,6 +385,30 @@ const RAW: &[Variable] = &[
         DEFAULT_STUCK[3],
         "Gimbal 4 stuck: its applied rate is 0 whatever the command",
     ),
+    // ---- state derivatives (Model Exchange; in Co-Simulation the same right-hand side at
+    // the communication point). Appended last, so that no older value reference moves; their
+    // order is the order of the continuous-state vector. ----
+    Variable::derivative("der(eta1[1])", "eta1[1]", MS, "d/dt of eta1[1]").depends_on(DER_ETA1),
+    Variable::derivative("der(eta1[2])", "eta1[2]", MS, "d/dt of eta1[2]").depends_on(DER_ETA1),
+    Variable::derivative("der(eta1[3])", "eta1[3]", MS, "d/dt of eta1[3]").depends_on(DER_ETA1),
+    Variable::derivative("der(q[1])", "q[1]", PER_S, "d/dt of q[1]").depends_on(DER_Q),
+    Variable::derivative("der(q[2])", "q[2]", PER_S, "d/dt of q[2]").depends_on(DER_Q),
+    Variable::derivative("der(q[3])", "q[3]", PER_S, "d/dt of q[3]").depends_on(DER_Q),
+    Variable::derivative("der(q[4])", "q[4]", PER_S, "d/dt of q[4]").depends_on(DER_Q),
+    Variable::derivative("der(nu1[1])", "nu1[1]", MS2, "d/dt of nu1[1]").depends_on(DER_U),
+    Variable::derivative("der(nu1[2])", "nu1[2]", MS2, "d/dt of nu1[2]").depends_on(DER_VR),
+    Variable::derivative("der(nu1[3])", "nu1[3]", MS2, "d/dt of nu1[3]").depends_on(DER_WQ),
+    Variable::derivative("der(nu2[1])", "nu2[1]", RADS2, "d/dt of nu2[1]").depends_on(DER_P),
+    Variable::derivative("der(nu2[2])", "nu2[2]", RADS2, "d/dt of nu2[2]").depends_on(DER_WQ),
+    Variable::derivative("der(nu2[3])", "nu2[3]", RADS2, "d/dt of nu2[3]").depends_on(DER_VR),
+    Variable::derivative("der(delta[1])", "delta[1]", RADS, "d/dt of delta[1], the applied gimbal rate 1")
+        .depends_on(&["delta_dot_cmd[1]"]),
+    Variable::derivative("der(delta[2])", "delta[2]", RADS, "d/dt of delta[2], the applied gimbal rate 2")
+        .depends_on(&["delta_dot_cmd[2]"]),
+    Variable::derivative("der(delta[3])", "delta[3]", RADS, "d/dt of delta[3], the applied gimbal rate 3")
+        .depends_on(&["delta_dot_cmd[3]"]),
+    Variable::derivative("der(delta[4])", "delta[4]", RADS, "d/dt of delta[4], the applied gimbal rate 4")
+        .depends_on(&["delta_dot_cmd[4]"]),
 ];
 
 /// Number of variables.
@@ -328,6 +453,8 @@ pub const NU1_0: usize = at("nu1_0[1]");
 pub const NU2_0: usize = at("nu2_0[1]");
 pub const DELTA_0: usize = at("delta_0[1]");
 pub const H_MAX: usize = at("h_max");
+/// The first state derivative, `der(eta1[1])`; the 17 follow in state order.
+pub const DER: usize = at("der(eta1[1])");
 pub const DEAD_ZONE: usize = at("dead_zone");
 pub const EFFECTIVENESS: usize = at("effectiveness[1]");
 pub const STUCK: usize = at("stuck[1]");

@@ -29,6 +29,9 @@ pub struct Var {
     pub start: Option<f64>,
     pub min: Option<f64>,
     pub max: Option<f64>,
+    pub nominal: Option<f64>,
+    /// `derivative`: the 1-based index of the state this variable is the derivative of.
+    pub derivative: Option<usize>,
 }
 
 impl Var {
@@ -72,7 +75,11 @@ pub struct ModelDescription {
     pub model_identifier: String,
     pub vars: Vec<Var>,
     pub outputs: Vec<Unknown>,
+    /// `ModelStructure/Derivatives` (Model Exchange), in state-vector order.
+    pub derivatives: Vec<Unknown>,
     pub initial_unknowns: Vec<Unknown>,
+    /// `numberOfEventIndicators` (0 when absent).
+    pub number_of_event_indicators: usize,
 }
 
 impl ModelDescription {
@@ -121,6 +128,8 @@ impl ModelDescription {
                 start: num(elem, "start"),
                 min: num(elem, "min"),
                 max: num(elem, "max"),
+                nominal: num(elem, "nominal"),
+                derivative: elem.attribute("derivative").map(|d| d.parse().expect("derivative is an index")),
             });
         }
         let structure = root.children().find(|n| n.has_tag_name("ModelStructure"));
@@ -142,8 +151,25 @@ impl ModelDescription {
                 .collect()
         };
         let outputs = unknowns("Outputs");
+        let derivatives = unknowns("Derivatives");
         let initial_unknowns = unknowns("InitialUnknowns");
-        ModelDescription { guid, model_identifier, vars, outputs, initial_unknowns }
+        let number_of_event_indicators =
+            root.attribute("numberOfEventIndicators").map_or(0, |n| n.parse().expect("numberOfEventIndicators"));
+        ModelDescription {
+            guid,
+            model_identifier,
+            vars,
+            outputs,
+            derivatives,
+            initial_unknowns,
+            number_of_event_indicators,
+        }
+    }
+
+    /// The 1-based indices of the continuous states, in state-vector order (the variables
+    /// the `Derivatives` name).
+    pub fn states(&self) -> Vec<usize> {
+        self.derivatives.iter().map(|u| self.at(u.index).derivative.expect("a derivative names its state")).collect()
     }
 
     /// The variable of a 1-based `ModelVariables` index (as in `ModelStructure`).

@@ -166,6 +166,13 @@ impl RawFmu {
         self.instantiate_checked(name, logging_on, callbacks(&sink), sink)
     }
 
+    /// Instantiates a Model Exchange component with the recording logger, the right GUID
+    /// and resource URI; panics if that fails.
+    pub fn instantiate_me(&self, name: &str, logging_on: bool) -> RawInstance<'_> {
+        let sink = LogSink::new();
+        self.instantiate_typed(name, MODEL_EXCHANGE, logging_on, callbacks(&sink), sink)
+    }
+
     /// Instantiates a Co-Simulation component without any callback (the runtime's
     /// `NullLogger` path, what the benchmarks measure); panics if that fails.
     pub fn instantiate_quiet(&self, name: &str) -> RawInstance<'_> {
@@ -179,6 +186,17 @@ impl RawFmu {
         callbacks: fmi2CallbackFunctions,
         sink: LogSink,
     ) -> RawInstance<'_> {
+        self.instantiate_typed(name, CO_SIMULATION, logging_on, callbacks, sink)
+    }
+
+    fn instantiate_typed(
+        &self,
+        name: &str,
+        fmu_type: fmi2Type,
+        logging_on: bool,
+        callbacks: fmi2CallbackFunctions,
+        sink: LogSink,
+    ) -> RawInstance<'_> {
         let cname = CString::new(name).expect("name");
         let guid = CString::new(self.guid.clone()).expect("guid");
         let res = CString::new(self.resource_uri.clone()).expect("uri");
@@ -187,6 +205,7 @@ impl RawFmu {
             guid: Some(&guid),
             resource_location: (!self.resource_uri.is_empty()).then_some(res.as_c_str()),
             logging_on: i32::from(logging_on),
+            fmu_type,
             ..InstantiateArgs::new(callbacks)
         };
         let c = self.instantiate_with(&args);
@@ -433,6 +452,93 @@ impl RawInstance<'_> {
         let p = state.map_or(std::ptr::null_mut(), |s| s as *mut fmi2FMUstate);
         // SAFETY: `c` is live; `bytes` is a valid slice; `p` is NULL or a writable local.
         unsafe { (self.api().deserialize_fmu_state)(self.c, bytes.as_ptr().cast(), bytes.len(), p) }
+    }
+
+    // ---- Model Exchange ------------------------------------------------------------------
+
+    pub fn enter_event_mode(&self) -> u32 {
+        // SAFETY: `c` is a live component of this library.
+        unsafe { (self.api().enter_event_mode)(self.c) }
+    }
+
+    /// `fmi2NewDiscreteStates`; the event info as the FMU wrote it (all fields NaN-free
+    /// zeros before the call, so an unwritten field shows as false / 0).
+    pub fn new_discrete_states(&self) -> (u32, fmi2EventInfo) {
+        let mut e = fmi2EventInfo::default();
+        // SAFETY: `c` is live; `e` is a writable local.
+        let s = unsafe { (self.api().new_discrete_states)(self.c, &mut e) };
+        (s, e)
+    }
+
+    pub fn enter_continuous_time_mode(&self) -> u32 {
+        // SAFETY: `c` is a live component of this library.
+        unsafe { (self.api().enter_continuous_time_mode)(self.c) }
+    }
+
+    /// `fmi2CompletedIntegratorStep`: `(status, enterEventMode, terminateSimulation)`.
+    pub fn completed_integrator_step(&self) -> (u32, bool, bool) {
+        let (mut e, mut t) = (2, 2);
+        // SAFETY: `c` is live; both flags are writable locals.
+        let s = unsafe { (self.api().completed_integrator_step)(self.c, 1, &mut e, &mut t) };
+        (s, e != 0, t != 0)
+    }
+
+    pub fn set_time(&self, t: f64) -> u32 {
+        // SAFETY: `c` is a live component of this library.
+        unsafe { (self.api().set_time)(self.c, t) }
+    }
+
+    pub fn set_continuous_states(&self, x: &[f64]) -> u32 {
+        // SAFETY: `c` is live; `x` has `x.len()` elements.
+        unsafe { (self.api().set_continuous_states)(self.c, x.as_ptr(), x.len()) }
+    }
+
+    pub fn get_continuous_states(&self, out: &mut [f64]) -> u32 {
+        // SAFETY: `c` is live; `out` has `out.len()` writable elements.
+        unsafe { (self.api().get_continuous_states)(self.c, out.as_mut_ptr(), out.len()) }
+    }
+
+    pub fn get_derivatives(&self, out: &mut [f64]) -> u32 {
+        // SAFETY: `c` is live; `out` has `out.len()` writable elements.
+        unsafe { (self.api().get_derivatives)(self.c, out.as_mut_ptr(), out.len()) }
+    }
+
+    pub fn get_event_indicators(&self, out: &mut [f64]) -> u32 {
+        // SAFETY: `c` is live; `out` has `out.len()` writable elements.
+        unsafe { (self.api().get_event_indicators)(self.c, out.as_mut_ptr(), out.len()) }
+    }
+
+    pub fn get_nominals_of_continuous_states(&self, out: &mut [f64]) -> u32 {
+        // SAFETY: `c` is live; `out` has `out.len()` writable elements.
+        unsafe { (self.api().get_nominals_of_continuous_states)(self.c, out.as_mut_ptr(), out.len()) }
+    }
+
+    /// `fmi2GetDirectionalDerivative(c, unknowns, knowns, seed)` into `out` (one value
+    /// per unknown).
+    pub fn get_directional_derivative(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> u32 {
+        assert_eq!(knowns.len(), seed.len());
+        assert_eq!(unknowns.len(), out.len());
+        // SAFETY: `c` is live; every array has the length passed with it.
+        unsafe {
+            (self.api().get_directional_derivative)(
+                self.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        }
+    }
+
+    /// setupExperiment(start 0), Initialization Mode, the first event iteration, then
+    /// Continuous-Time Mode (a Model Exchange component); panics unless all return fmi2OK.
+    pub fn initialize_me(&self, stop: Option<f64>) {
+        self.initialize(stop);
+        let (s, e) = self.new_discrete_states();
+        assert_eq!((s, e.newDiscreteStatesNeeded), (OK, 0), "{:#?}", self.sink.records());
+        assert_eq!(self.enter_continuous_time_mode(), OK, "{:#?}", self.sink.records());
     }
 
     /// `fmi2FreeInstance`; returns what was logged since the last [`RawInstance::take_log`],
