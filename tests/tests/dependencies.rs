@@ -309,13 +309,23 @@ fn check_fmu(fmu: &Fmu, ops: &[OpPoint]) -> (Vec<String>, String) {
     if listed != fmu.outputs() {
         problems.push(format!("{id}: Outputs lists {listed:?}, the outputs are {:?}", fmu.outputs()));
     }
-    let (out_pairs, out_all) = declared(&fmu.md.outputs);
+    let (all_pairs, out_all) = declared(&fmu.md.outputs);
     for u in out_all {
         problems.push(format!("{id}: output {} has no dependencies attribute", name(fmu, u)));
     }
-    for &(u, k) in &out_pairs {
-        if !fmu.md.at(k).is_input() {
-            problems.push(format!("{id}: output {} lists {}, which is not an input", name(fmu, u), name(fmu, k)));
+    // The Knowns of an output are inputs and continuous states. The pairs with an input are
+    // checked here by perturbation; those with a state (a plant with Model Exchange) by
+    // the exact directional derivatives in tests/tests/model_exchange.rs.
+    let states = fmu.md.states();
+    let out_pairs: BTreeSet<(usize, usize)> =
+        all_pairs.iter().copied().filter(|&(_, k)| fmu.md.at(k).is_input()).collect();
+    for &(u, k) in &all_pairs {
+        if !fmu.md.at(k).is_input() && !states.contains(&k) {
+            problems.push(format!(
+                "{id}: output {} lists {}, which is neither an input nor a continuous state",
+                name(fmu, u),
+                name(fmu, k)
+            ));
         }
     }
     // Missing direct dependencies (the dangerous error), then superfluous ones.
@@ -345,12 +355,15 @@ fn check_fmu(fmu: &Fmu, ops: &[OpPoint]) -> (Vec<String>, String) {
     }
     problems.extend(check_kinds(fmu));
 
-    // InitialUnknowns: exactly the outputs with initial approx/calculated (there are no
-    // calculated parameters and no Derivatives), each with a list of Knowns.
+    // InitialUnknowns: exactly the outputs and state derivatives with initial
+    // approx/calculated (the states are outputs; there are no calculated parameters), each
+    // with a list of Knowns.
+    let derivatives: Vec<usize> = fmu.md.derivatives.iter().map(|u| u.index).collect();
     let expected: Vec<usize> = (1..=fmu.md.vars.len())
         .filter(|&i| {
             let v = fmu.md.at(i);
-            (v.causality == "output" && matches!(v.initial.as_deref(), Some("approx" | "calculated")))
+            let unknown = v.causality == "output" || derivatives.contains(&i);
+            (unknown && matches!(v.initial.as_deref(), Some("approx" | "calculated")))
                 || v.causality == "calculatedParameter"
         })
         .collect();
