@@ -6,6 +6,8 @@ scripts/setup.sh):
 - `auvcmg.claims`: docs/CLAIMS.md and docs/claims.json;
 - `auvcmg.crosstool`: the cross-tool masters, their comparison, the step study, the re-baseline
   and the figures of docs/CROSS-TOOL.md;
+- `auvcmg.model_exchange`: the plant FMU as Model Exchange in fmpy (CVode, Euler), the same input on
+  its Co-Simulation interface, one ME instance for evaluating the right-hand side and directional derivatives;
 - `auvcmg.campaign`: robustness campaigns on dask (`python -m auvcmg.campaign`);
 - `auvcmg.run_case`, `auvcmg.momentum_doc`, `auvcmg.bench_table`, `auvcmg.docblock`: the
   code behind the command lines of scripts/.
