@@ -13,7 +13,7 @@ use super::*;
 ///
 /// with `cb = cos beta`, `sb = sin beta`, `si = sin delta_i`, `ci = cos delta_i`.
 /// `H(0) = 0` (the four rotors cancel pairwise).
-pub fn cmg_momentum(beta: f64, j0: f64, delta: &[f64; 4]) -> [f64; 3] {
+pub fn cmg_momentum<S: Scalar>(beta: f64, j0: f64, delta: &[S; 4]) -> [S; 3] {
     let (sb, cb) = libm::sincos(beta);
     let (s, c) = sincos4(delta);
     momentum_from(cb, sb, j0, &s, &c)
@@ -22,14 +22,17 @@ pub fn cmg_momentum(beta: f64, j0: f64, delta: &[f64; 4]) -> [f64; 3] {
 /// `libm::sincos` of each gimbal angle, as `(sines, cosines)`. `libm::sincos(x)` is bit for
 /// bit `(libm::sin(x), libm::cos(x))` (the same argument reduction and kernels, checked by the
 /// test `sincos_is_sin_and_cos_bitwise`) at little more than the cost of one of them.
-pub(super) fn sincos4(delta: &[f64; 4]) -> ([f64; 4], [f64; 4]) {
-    let sc = delta.map(libm::sincos);
+pub(super) fn sincos4<S: Scalar>(delta: &[S; 4]) -> ([S; 4], [S; 4]) {
+    let sc = delta.map(S::sincos);
     (sc.map(|v| v.0), sc.map(|v| v.1))
 }
 
 /// (12) from `cb = cos beta`, `sb = sin beta` and the sines `s` and cosines `c` of the gimbal
 /// angles: the one place the formula lives ([`cmg_momentum`], the RK4 stages, [`outputs`]).
-pub(super) fn momentum_from(cb: f64, sb: f64, j0: f64, s: &[f64; 4], c: &[f64; 4]) -> [f64; 3] {
+///
+/// `cb`, `sb` and `j0` are parameters (constants for a [`Dual`] evaluation).
+pub(super) fn momentum_from<S: Scalar>(cb: f64, sb: f64, j0: f64, s: &[S; 4], c: &[S; 4]) -> [S; 3] {
+    let (cb, sb, j0) = (S::c(cb), S::c(sb), S::c(j0));
     [
         j0 * (-cb * s[0] - c[1] + cb * s[2] + c[3]),
         j0 * (c[0] - cb * s[1] - c[2] + cb * s[3]),
@@ -46,7 +49,7 @@ pub(super) fn momentum_from(cb: f64, sb: f64, j0: f64, s: &[f64; 4], c: &[f64; 4
 /// ```
 ///
 /// Its columns are the column derivatives of (12), so the paper's (12) and (14) agree.
-pub fn cmg_jacobian(beta: f64, delta: &[f64; 4]) -> [[f64; 4]; 3] {
+pub fn cmg_jacobian<S: Scalar>(beta: f64, delta: &[S; 4]) -> [[S; 4]; 3] {
     let (sb, cb) = libm::sincos(beta);
     let (s, c) = sincos4(delta);
     jacobian_from(cb, sb, &s, &c)
@@ -54,7 +57,8 @@ pub fn cmg_jacobian(beta: f64, delta: &[f64; 4]) -> [[f64; 4]; 3] {
 
 /// (14) from `cb`, `sb` and the sines and cosines of the gimbal angles (see
 /// [`momentum_from`]).
-pub(super) fn jacobian_from(cb: f64, sb: f64, s: &[f64; 4], c: &[f64; 4]) -> [[f64; 4]; 3] {
+pub(super) fn jacobian_from<S: Scalar>(cb: f64, sb: f64, s: &[S; 4], c: &[S; 4]) -> [[S; 4]; 3] {
+    let (cb, sb) = (S::c(cb), S::c(sb));
     [
         [-cb * c[0], s[1], cb * c[2], -s[3]],
         [-s[0], -cb * c[1], s[2], cb * c[3]],
@@ -66,8 +70,8 @@ pub(super) fn jacobian_from(cb: f64, sb: f64, s: &[f64; 4], c: &[f64; 4]) -> [[f
 /// identically zero for a 3 x 4 `C`). By Cauchy-Binet it is the sum of the squares of the
 /// four 3 x 3 minors of `C`, hence `>= 0`; it is computed here as the determinant of the
 /// symmetric 3 x 3 Gram matrix.
-pub fn singular_measure(c: &[[f64; 4]; 3]) -> f64 {
-    let mut g = [[0.0; 3]; 3];
+pub fn singular_measure<S: Scalar>(c: &[[S; 4]; 3]) -> S {
+    let mut g = [[S::c(0.0); 3]; 3];
     for (i, gi) in g.iter_mut().enumerate() {
         for (j, gij) in gi.iter_mut().enumerate() {
             *gij = (0..4).map(|k| c[i][k] * c[j][k]).sum();

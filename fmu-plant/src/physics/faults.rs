@@ -9,11 +9,15 @@ use super::*;
 /// the clamped rate, and with it `delta'`, is constant inside a step and the same at all
 /// four RK4 stages. `|rate_max|` is used, so a negative limit acts as its magnitude; a NaN
 /// limit or command yields NaN rates.
-pub fn clamp_rates(rate_max: f64, cmd: &[f64; 4]) -> [f64; 4] {
+///
+/// Generic over the scalar (the limit is a parameter): at `|cmd| = rate_max` exactly the
+/// command passes through, so a [`Dual`] tangent there has slope 1 (see `clamp_nopanic`);
+/// beyond the limit the slope is 0.
+pub fn clamp_rates<S: Scalar>(rate_max: f64, cmd: &[S; 4]) -> [S; 4] {
     let lim = rate_max.abs();
-    let mut out = [0.0; 4];
+    let mut out = [S::c(0.0); 4];
     for (o, &c) in out.iter_mut().zip(cmd) {
-        *o = if lim.is_nan() { f64::NAN } else { clamp_nopanic(c, -lim, lim) };
+        *o = if lim.is_nan() { S::c(f64::NAN) } else { clamp_nopanic(c, -lim, lim) };
     }
     out
 }
@@ -29,15 +33,19 @@ pub fn clamp_rates(rate_max: f64, cmd: &[f64; 4]) -> [f64; 4] {
 /// slope 1 outside it. Inside the band the result is a zero with the sign of `c`, so
 /// `d = 0` returns every command bit for bit (including `-0.0`). A NaN command or a NaN
 /// `dead_zone` yields NaN; an infinite command stays infinite (the clamp then limits it).
-pub fn apply_dead_zone(dead_zone: f64, cmd: &[f64; 4]) -> [f64; 4] {
+///
+/// Generic over the scalar (the dead zone is a parameter; the branches compare the real
+/// part): at the edge `|cmd| = d` the command is inside the band, so a [`Dual`] tangent there
+/// is 0; outside the band the slope is 1.
+pub fn apply_dead_zone<S: Scalar>(dead_zone: f64, cmd: &[S; 4]) -> [S; 4] {
     let d = dead_zone.abs();
     cmd.map(|c| {
-        if c.abs() <= d {
-            0.0_f64.copysign(c)
-        } else if c > 0.0 {
-            c - d
+        if c.re().abs() <= d {
+            S::c(0.0_f64.copysign(c.re()))
+        } else if c.re() > 0.0 {
+            c - S::c(d)
         } else {
-            c + d // c < 0, or NaN (c or d), which propagates
+            c + S::c(d) // c < 0, or NaN (c or d), which propagates
         }
     })
 }
@@ -59,7 +67,10 @@ pub fn apply_dead_zone(dead_zone: f64, cmd: &[f64; 4]) -> [f64; 4] {
 /// The command is held over the communication step, so the applied rates are constant
 /// inside a step, and the same at all four RK4 stages; changing a fault parameter
 /// between steps (fault injection) takes effect from the next step on.
-pub fn applied_rates(p: &Params, cmd: &[f64; 4]) -> [f64; 4] {
+///
+/// Generic over the scalar (the fault parameters are constants); see [`apply_dead_zone`] and
+/// [`clamp_rates`] for the slopes at their edges.
+pub fn applied_rates<S: Scalar>(p: &Params, cmd: &[S; 4]) -> [S; 4] {
     let r = clamp_rates(p.rate_max, &apply_dead_zone(p.dead_zone, cmd));
-    core::array::from_fn(|i| if p.stuck[i] { 0.0 } else { p.effectiveness[i] * r[i] })
+    core::array::from_fn(|i| if p.stuck[i] { S::c(0.0) } else { S::c(p.effectiveness[i]) * r[i] })
 }

@@ -27,38 +27,39 @@ pub fn disturbance(p: &Params, t: f64, nu2: &[f64; 3]) -> [f64; 3] {
 /// The restoring moments use the rotation matrix instead of Euler angles:
 /// `cos(theta) sin(phi) = E32` and `sin(theta) = -E31`, so
 /// `K += -m g h E32` and `M += m g h E31`. `X` includes the thrust `tau_u`.
-pub fn hydrodynamics(
-    p: &Params,
-    e: &[[f64; 3]; 3],
-    nu1: &[f64; 3],
-    nu2: &[f64; 3],
-    tau_u: f64,
-) -> ([f64; 3], [f64; 3]) {
+///
+/// Generic over the scalar; the coefficients are constants (`c(p.x_uu) * u` is the former
+/// `p.x_uu * u`, operation for operation). The `v |v|` terms have the slope `2 |v|`, which is
+/// 0 at `v = 0` whichever slope `abs` takes there.
+pub fn hydrodynamics<S: Scalar>(p: &Params, e: &[[S; 3]; 3], nu1: &[S; 3], nu2: &[S; 3], tau_u: S) -> ([S; 3], [S; 3]) {
+    let c = S::c;
     let [u, v, w] = *nu1;
     let [pp, q, r] = *nu2;
-    let mgh = p.m * p.g * p.h_meta;
-    let x = p.x_uu * u * u.abs() + p.x_qq * q * q + p.x_rr * r * r + p.x_vr * v * r + p.x_wq * w * q + tau_u;
-    let y = p.y_vv * v * v.abs()
-        + p.y_rr * r * r.abs()
-        + p.y_uv * u * v
-        + p.y_ur * u * r
-        + p.y_wp * w * pp
-        + p.y_pq * pp * q;
-    let z = p.z_uw * u * w
-        + p.z_ww * w * w.abs()
-        + p.z_qq * q * q.abs()
-        + p.z_uq * u * q
-        + p.z_vp * v * pp
-        + p.z_rp * r * pp;
+    let mgh = c(p.m * p.g * p.h_meta);
+    let x =
+        c(p.x_uu) * u * u.abs() + c(p.x_qq) * q * q + c(p.x_rr) * r * r + c(p.x_vr) * v * r + c(p.x_wq) * w * q + tau_u;
+    let y = c(p.y_vv) * v * v.abs()
+        + c(p.y_rr) * r * r.abs()
+        + c(p.y_uv) * u * v
+        + c(p.y_ur) * u * r
+        + c(p.y_wp) * w * pp
+        + c(p.y_pq) * pp * q;
+    let z = c(p.z_uw) * u * w
+        + c(p.z_ww) * w * w.abs()
+        + c(p.z_qq) * q * q.abs()
+        + c(p.z_uq) * u * q
+        + c(p.z_vp) * v * pp
+        + c(p.z_rp) * r * pp;
     // cos(theta) sin(phi) = E32.
-    let k = p.k_pp * pp * pp.abs() - mgh * e[2][1];
+    let k = c(p.k_pp) * pp * pp.abs() - mgh * e[2][1];
     // sin(theta) = -E31, so -m g h sin(theta) = +m g h E31.
-    let mm = p.m_ww * w * w.abs()
-        + p.m_qq * q * q.abs()
-        + p.m_uq * u * q
-        + p.m_vp * v * pp
-        + p.m_rp * r * pp
+    let mm = c(p.m_ww) * w * w.abs()
+        + c(p.m_qq) * q * q.abs()
+        + c(p.m_uq) * u * q
+        + c(p.m_vp) * v * pp
+        + c(p.m_rp) * r * pp
         + mgh * e[2][0];
-    let n = p.n_uv * u * v + p.n_vv * v * v.abs() + p.n_rr * r * r.abs() + p.n_wp * w * pp + p.n_ur * u * r;
+    let n =
+        c(p.n_uv) * u * v + c(p.n_vv) * v * v.abs() + c(p.n_rr) * r * r.abs() + c(p.n_wp) * w * pp + c(p.n_ur) * u * r;
     ([x, y, z], [k, mm, n])
 }

@@ -12,12 +12,13 @@ use super::*;
 /// and `I(t)`). The normalisation divides by the norm unconditionally: a zero or non-finite
 /// quaternion becomes NaN, which the FMI layer's finiteness check catches.
 pub fn rk4_step(p: &Params, t: f64, x: &mut [f64; NX], u: &Inputs, h: f64) {
-    rk4_step_with(p, &StepConst::new(p, u), t, &TimeTerms::new(p, t), x, u, h);
+    rk4_step_with(p, &StepConst::new(p, u), t, &TimeTerms::new(p, t), x, h);
 }
 
-/// [`rk4_step`] with the step constants and the time terms at `t` given; returns the time
-/// terms at `t + h`. Bit for bit four [`derivatives`] calls: the time terms are evaluated
-/// once per distinct stage time (stages 2 and 3 share `t + h/2`), and stages 2 and 3 share
+/// [`rk4_step`] with the step constants (which hold the inputs) and the time terms at `t`
+/// given; returns the time terms at `t + h`. Bit for bit four [`derivatives`] calls (each
+/// stage's disturbance sign is `sign0` of its own `nu2`): the time terms are evaluated once
+/// per distinct stage time (stages 2 and 3 share `t + h/2`), and stages 2 and 3 share
 /// the cluster terms, because their gimbal angles are bit for bit equal: both are
 /// `delta + (h/2) * delta'` with the same held `delta'` (every stage's gimbal-angle
 /// derivative is `sc.ddelta`).
@@ -27,21 +28,20 @@ pub(super) fn rk4_step_with(
     t: f64,
     tt1: &TimeTerms,
     x: &mut [f64; NX],
-    u: &Inputs,
     h: f64,
 ) -> TimeTerms {
     let half = 0.5 * h;
     let tt23 = TimeTerms::new(p, t + half);
     let tt4 = TimeTerms::new(p, t + h);
-    let k1 = derivatives_with(p, sc, tt1, &ClusterTerms::new(p, sc, x), x, u);
+    let k1 = derivatives_with(p, sc, tt1, &ClusterTerms::new(p, sc, x), x, &rate_signs(x));
     let x2: [f64; NX] = core::array::from_fn(|i| x[i] + half * k1[i]);
     let cl23 = ClusterTerms::new(p, sc, &x2);
-    let k2 = derivatives_with(p, sc, &tt23, &cl23, &x2, u);
+    let k2 = derivatives_with(p, sc, &tt23, &cl23, &x2, &rate_signs(&x2));
     let x3: [f64; NX] = core::array::from_fn(|i| x[i] + half * k2[i]);
     debug_assert_eq!(delta_of(&x3).map(f64::to_bits), delta_of(&x2).map(f64::to_bits));
-    let k3 = derivatives_with(p, sc, &tt23, &cl23, &x3, u);
+    let k3 = derivatives_with(p, sc, &tt23, &cl23, &x3, &rate_signs(&x3));
     let x4: [f64; NX] = core::array::from_fn(|i| x[i] + h * k3[i]);
-    let k4 = derivatives_with(p, sc, &tt4, &ClusterTerms::new(p, sc, &x4), &x4, u);
+    let k4 = derivatives_with(p, sc, &tt4, &ClusterTerms::new(p, sc, &x4), &x4, &rate_signs(&x4));
     let h6 = h / 6.0;
     for i in 0..NX {
         x[i] += h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
@@ -82,7 +82,7 @@ pub fn advance(p: &Params, t: f64, x: &mut [f64; NX], u: &Inputs, big_h: f64, h_
             Some((te, tt)) if te.to_bits() == tk.to_bits() => tt,
             _ => TimeTerms::new(p, tk),
         };
-        let tt_end = rk4_step_with(p, &sc, tk, &tt1, x, u, hs);
+        let tt_end = rk4_step_with(p, &sc, tk, &tt1, x, hs);
         prev = Some((tk + hs, tt_end));
     }
     n

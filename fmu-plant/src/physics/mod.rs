@@ -57,22 +57,28 @@
 
 mod algebra;
 mod cluster;
+mod dual;
 mod faults;
 mod hydro;
 mod integrate;
+mod me;
 mod outputs;
 mod params;
 mod rhs;
 
 pub use algebra::*;
 pub use cluster::*;
+pub use dual::*;
 pub use faults::*;
 pub use hydro::*;
 pub use integrate::*;
+pub use me::*;
 pub use outputs::*;
 pub use params::*;
 pub use rhs::*;
 
+#[cfg(test)]
+mod me_tests;
 #[cfg(test)]
 mod tests;
 

@@ -138,23 +138,37 @@ impl MassLu {
     /// The block solve, or `None` where it might differ from the dense LU in any bit.
     pub(super) fn solve_blocks(&self, f: &[f64; 6]) -> Option<[f64; 6]> {
         if self.fast && f.iter().all(|v| v.is_finite()) {
-            // The row permutation, then L (unit lower: one multiplier per block), then U.
-            let (b1, b5) = if self.swap_vr { (f[5], f[1]) } else { (f[1], f[5]) };
-            let (b2, b4) = if self.swap_wq { (f[4], f[2]) } else { (f[2], f[4]) };
-            let b5 = b5 - b1 * self.l51;
-            let b4 = b4 - b2 * self.l42;
-            let a5 = b5 / self.u55;
-            let a4 = b4 / self.u44;
-            let a3 = f[3] / self.m.m33;
-            let a2 = (b2 - a4 * self.u24) / self.u22;
-            let a1 = (b1 - a5 * self.u15) / self.u11;
-            let a0 = f[0] / self.m.m00;
-            let a = [a0, a1, a2, a3, a4, a5];
+            let a = self.substitute(f);
             if a.iter().all(|v| v.is_finite() && *v != 0.0) {
                 return Some(a);
             }
         }
         None
+    }
+
+    /// Solve `M a = f` for a tangent (a [`Dual`] right-hand side's `eps` parts, see
+    /// `derivatives_with`): the same factorisation, by the block substitution whenever the
+    /// factors allow it (`fast`), else by the dense LU. A tangent need not have the dense LU's
+    /// bits, so a zero or non-finite right-hand side or solution does not fall back.
+    pub(super) fn solve_tangent(&self, f: &[f64; 6]) -> [f64; 6] {
+        if self.fast { self.substitute(f) } else { solve6(self.m.matrix(), Vector6::from_column_slice(f)) }
+    }
+
+    /// The block substitution: the row permutation, then L (unit lower: one multiplier per
+    /// block), then U.
+    #[inline(always)]
+    fn substitute(&self, f: &[f64; 6]) -> [f64; 6] {
+        let (b1, b5) = if self.swap_vr { (f[5], f[1]) } else { (f[1], f[5]) };
+        let (b2, b4) = if self.swap_wq { (f[4], f[2]) } else { (f[2], f[4]) };
+        let b5 = b5 - b1 * self.l51;
+        let b4 = b4 - b2 * self.l42;
+        let a5 = b5 / self.u55;
+        let a4 = b4 / self.u44;
+        let a3 = f[3] / self.m.m33;
+        let a2 = (b2 - a4 * self.u24) / self.u22;
+        let a1 = (b1 - a5 * self.u15) / self.u11;
+        let a0 = f[0] / self.m.m00;
+        [a0, a1, a2, a3, a4, a5]
     }
 }
 
@@ -171,25 +185,42 @@ impl MassLu {
 /// * `delta' = applied_rates(delta_dot_cmd)`: dead zone, clamp to `[-rate_max, rate_max]`,
 ///   effectiveness, stuck gimbals (see [`applied_rates`]).
 ///
-/// Time enters only through `d(t)`, `I(t)` and `I'(t)`; the inputs are held.
+/// Time enters only through `d(t)`, `I(t)` and `I'(t)`; the inputs are held. The sign in
+/// `d(t)` is `sign0(nu2)` at `x` (`rate_signs`).
 pub fn derivatives(p: &Params, t: f64, x: &[f64; NX], u: &Inputs) -> [f64; NX] {
     let sc = StepConst::new(p, u);
-    derivatives_with(p, &sc, &TimeTerms::new(p, t), &ClusterTerms::new(p, &sc, x), x, u)
+    derivatives_with(p, &sc, &TimeTerms::new(p, t), &ClusterTerms::new(p, &sc, x), x, &rate_signs(x))
 }
 
-/// What stays constant over a communication step: the sine and cosine of the skew angle and
-/// the applied gimbal rates (the inputs are held, see [`applied_rates`]).
+/// `sign0` of each body rate `nu2[k]` of `x`: the sign the Co-Simulation path multiplies
+/// `c_sig` with (in [`derivatives`], every RK4 stage and [`outputs`]).
+pub(super) fn rate_signs(x: &[f64; NX]) -> [f64; 3] {
+    core::array::from_fn(|k| sign0(x[I_NU2 + k]))
+}
+
+/// What stays constant over a communication step: the sine and cosine of the skew angle,
+/// the applied gimbal rates (the inputs are held, see [`applied_rates`]) and the other held
+/// inputs, as scalars `S` (a [`Dual`] carries the inputs' tangent).
 #[derive(Clone, Copy, Debug)]
-pub(super) struct StepConst {
-    cb: f64,
-    sb: f64,
-    ddelta: [f64; 4],
+pub(super) struct StepConst<S = f64> {
+    pub(super) cb: f64,
+    pub(super) sb: f64,
+    pub(super) ddelta: [S; 4],
+    pub(super) tau_u: S,
+    pub(super) d_ext: [S; 3],
 }
 
 impl StepConst {
     pub(super) fn new(p: &Params, u: &Inputs) -> Self {
+        StepConst::with(p, &u.delta_dot_cmd, u.tau_u, u.d_ext)
+    }
+}
+
+impl<S: Scalar> StepConst<S> {
+    /// From the inputs' parts: the gimbal-rate command, the thrust and the external torque.
+    pub(super) fn with(p: &Params, delta_dot_cmd: &[S; 4], tau_u: S, d_ext: [S; 3]) -> Self {
         let (sb, cb) = libm::sincos(p.beta);
-        StepConst { cb, sb, ddelta: applied_rates(p, &u.delta_dot_cmd) }
+        StepConst { cb, sb, ddelta: applied_rates(p, delta_dot_cmd), tau_u, d_ext }
     }
 }
 
@@ -199,10 +230,10 @@ impl StepConst {
 /// [`inertia_rate`], [`disturbance`] and [`mass_matrix`].
 #[derive(Clone, Copy, Debug)]
 pub(super) struct TimeTerms {
-    i_t: [f64; 3],
-    di_t: [f64; 3],
-    d_sin: [f64; 3],
-    mass: MassLu,
+    pub(super) i_t: [f64; 3],
+    pub(super) di_t: [f64; 3],
+    pub(super) d_sin: [f64; 3],
+    pub(super) mass: MassLu,
 }
 
 impl TimeTerms {
@@ -233,13 +264,13 @@ pub(super) fn time_trig(p: &Params, t: f64, with_cos: bool) -> ([f64; 3], [f64; 
 /// The cluster terms of [`derivatives`], which depend on the gimbal angles alone: `H(delta)`
 /// (12) and `C(delta) delta'` (14), from one `sincos` per gimbal angle.
 #[derive(Clone, Copy, Debug)]
-pub(super) struct ClusterTerms {
-    h: [f64; 3],
-    c_dd: [f64; 3],
+pub(super) struct ClusterTerms<S = f64> {
+    h: [S; 3],
+    c_dd: [S; 3],
 }
 
-impl ClusterTerms {
-    pub(super) fn new(p: &Params, sc: &StepConst, x: &[f64; NX]) -> Self {
+impl<S: Scalar> ClusterTerms<S> {
+    pub(super) fn new(p: &Params, sc: &StepConst<S>, x: &[S; NX]) -> Self {
         let (s, c) = sincos4(&delta_of(x));
         let h = momentum_from(sc.cb, sc.sb, p.j0, &s, &c);
         let c_dd = mat34_vec(&jacobian_from(sc.cb, sc.sb, &s, &c), &sc.ddelta);
@@ -247,20 +278,31 @@ impl ClusterTerms {
     }
 }
 
-pub(super) fn delta_of(x: &[f64; NX]) -> [f64; 4] {
+pub(super) fn delta_of<S: Scalar>(x: &[S; NX]) -> [S; 4] {
     [x[I_DELTA], x[I_DELTA + 1], x[I_DELTA + 2], x[I_DELTA + 3]]
 }
 
 /// [`derivatives`] with its time terms `tt` (at the stage time) and cluster terms `cl` (for
-/// the gimbal angles of `x`) given; the same operations in the same order.
-pub(super) fn derivatives_with(
+/// the gimbal angles of `x`) given, and the disturbance's sign `sgn` as an argument (the
+/// value that multiplies `c_sig`: `rate_signs(x)` in Co-Simulation, bit for bit the former
+/// `sign0(nu2)` inside; a latched discrete state in Model Exchange); the same operations in
+/// the same order.
+///
+/// Generic over the scalar `S` of the state and the held inputs (in `sc`); parameters, time
+/// and `sgn` are `f64` constants. `M(t)` depends on time and parameters alone, so a [`Dual`]
+/// evaluation solves the right-hand side's real parts with `MassLu::solve` (the `f64` path,
+/// including its dense-LU fallback) and its tangents with the same factorisation
+/// (`MassLu::solve_tangent`): the acceleration's tangent is `M(t)^-1` times the tangent of
+/// `[f1; f2]`, exactly, since the solve is linear.
+pub(super) fn derivatives_with<S: Scalar>(
     p: &Params,
-    sc: &StepConst,
+    sc: &StepConst<S>,
     tt: &TimeTerms,
-    cl: &ClusterTerms,
-    x: &[f64; NX],
-    u: &Inputs,
-) -> [f64; NX] {
+    cl: &ClusterTerms<S>,
+    x: &[S; NX],
+    sgn: &[f64; 3],
+) -> [S; NX] {
+    let c = S::c;
     let q = [x[I_QUAT], x[I_QUAT + 1], x[I_QUAT + 2], x[I_QUAT + 3]];
     let nu1 = [x[I_NU1], x[I_NU1 + 1], x[I_NU1 + 2]];
     let nu2 = [x[I_NU2], x[I_NU2 + 1], x[I_NU2 + 2]];
@@ -271,26 +313,26 @@ pub(super) fn derivatives_with(
     let xi = [q[0], q[1], q[2]];
     let eta = q[3];
     let xi_x_nu2 = cross(&xi, &nu2);
-    let dxi: [f64; 3] = core::array::from_fn(|k| 0.5 * (eta * nu2[k] + xi_x_nu2[k]));
-    let deta = -0.5 * dot(&xi, &nu2);
+    let dxi: [S; 3] = core::array::from_fn(|k| c(0.5) * (eta * nu2[k] + xi_x_nu2[k]));
+    let deta = c(-0.5) * dot(&xi, &nu2);
 
-    let (fx, fk) = hydrodynamics(p, &e, &nu1, &nu2, u.tau_u);
+    let (fx, fk) = hydrodynamics(p, &e, &nu1, &nu2, sc.tau_u);
     let (i_t, di_t) = (&tt.i_t, &tt.di_t);
-    let d: [f64; 3] = core::array::from_fn(|k| p.c_sig[k] * sign0(nu2[k]) + tt.d_sin[k]);
+    let d: [f64; 3] = core::array::from_fn(|k| p.c_sig[k] * sgn[k] + tt.d_sin[k]);
     let (h, c_dd) = (&cl.h, &cl.c_dd);
 
     let nu2_x_nu1 = cross(&nu2, &nu1);
-    let l_body: [f64; 3] = core::array::from_fn(|k| i_t[k] * nu2[k] + h[k]);
+    let l_body: [S; 3] = core::array::from_fn(|k| c(i_t[k]) * nu2[k] + h[k]);
     let gyro = cross(&nu2, &l_body);
 
-    let mut f = [0.0; 6];
+    let mut f = [c(0.0); 6];
     for k in 0..3 {
-        f[k] = -p.m * nu2_x_nu1[k] + fx[k];
-        f[3 + k] = fk[k] + d[k] + u.d_ext[k] - p.j0 * c_dd[k] - gyro[k] - di_t[k] * nu2[k];
+        f[k] = c(-p.m) * nu2_x_nu1[k] + fx[k];
+        f[3 + k] = fk[k] + c(d[k]) + sc.d_ext[k] - c(p.j0) * c_dd[k] - gyro[k] - c(di_t[k]) * nu2[k];
     }
-    let acc = tt.mass.solve(&f);
+    let acc = S::linear(&f, |f| tt.mass.solve(f), |f| tt.mass.solve_tangent(f));
 
-    let mut dx = [0.0; NX];
+    let mut dx = [c(0.0); NX];
     dx[I_POS..I_POS + 3].copy_from_slice(&deta1);
     dx[I_QUAT..I_QUAT + 3].copy_from_slice(&dxi);
     dx[I_QUAT + 3] = deta;

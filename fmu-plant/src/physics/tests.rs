@@ -8,10 +8,10 @@ use nalgebra::{Matrix6, Vector6};
 use super::*;
 
 /// Deterministic SplitMix64 generator (no `rand` dependency), uniform in `[lo, hi)`.
-struct Rng(u64);
+pub(super) struct Rng(pub(super) u64);
 
 impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+    pub(super) fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -871,7 +871,7 @@ fn half_effectiveness_halves_the_gimbal_angle_exactly() {
 /// Bits of the values with every NaN mapped to one pattern: Rust leaves the sign and payload
 /// of a NaN result unspecified (LLVM may commute the operands of `+` and `*`), so of a NaN
 /// only its NaN-ness is compared. Everything else, signed zeros included, must match.
-fn canon(a: &[f64]) -> Vec<u64> {
+pub(super) fn canon(a: &[f64]) -> Vec<u64> {
     a.iter().map(|v| if v.is_nan() { f64::NAN.to_bits() } else { v.to_bits() }).collect()
 }
 
@@ -1148,7 +1148,7 @@ fn reference_outputs(p: &Params, t: f64, x: &[f64; NX], u: &Inputs) -> Vec<f64> 
     outputs_vec(&o)
 }
 
-fn outputs_vec(o: &Outputs) -> Vec<f64> {
+pub(super) fn outputs_vec(o: &Outputs) -> Vec<f64> {
     let v = o.euler.iter().chain(&o.h_cmg).chain(&o.tau_cmg).chain(&o.delta_dot).chain(&o.d).chain(&o.l_earth);
     v.copied().chain([o.sing_measure]).collect()
 }
