@@ -550,6 +550,7 @@ const F_STEP: &str = "Step size, communication point, stop time";
 const F_SETUP: &str = "fmi2SetupExperiment arguments";
 const F_STATUS: &str = "Status queries and debug logging";
 const F_STATE: &str = "FMU state arguments";
+const F_ME: &str = "Model Exchange";
 
 fn c(id: &'static str, family: &'static str, state: Reach, call: &'static str, expect: Expect, f: Run) -> Case {
     Case { id, family, state, call, expect, run: f }
@@ -638,8 +639,11 @@ fn cases() -> Vec<Case> {
             F_INST,
             None,
             "fmuType = fmi2ModelExchange",
-            Expect { want: Want::Null, log: "fmuType = fmi2ModelExchange is not supported" },
-            Run::Instantiate(|h, _| InstArgs { fmu_type: raw::MODEL_EXCHANGE, ..good_args(h, "inst") }),
+            rule(
+                "NULL for the controller (Co-Simulation only); for the plant a Model Exchange component whose first derivatives equal a second instance's",
+                "fmuType = fmi2ModelExchange is not supported",
+            ),
+            Run::Custom(instantiate_model_exchange),
         ),
         c(
             "inst-type-42",
@@ -1165,18 +1169,11 @@ fn cases() -> Vec<Case> {
             F_NULL,
             S,
             "fmi2GetDirectionalDerivative(c, NULL, 1, NULL, 1, NULL, NULL)",
-            err("fmi2GetDirectionalDerivative: providesDirectionalDerivative is false"),
-            Run::Call(|x| unsafe {
-                (x.api().get_directional_derivative)(
-                    x.c(),
-                    std::ptr::null(),
-                    1,
-                    std::ptr::null(),
-                    1,
-                    std::ptr::null(),
-                    std::ptr::null_mut(),
-                )
-            }),
+            rule(
+                "fmi2Error: the controller says its capability is missing, the plant names the NULL argument",
+                "fmi2GetDirectionalDerivative: providesDirectionalDerivative is false (controller), argument vUnknown_ref is NULL (plant)",
+            ),
+            Run::Custom(null_directional),
         ),
         c(
             "null-input-derivatives",
@@ -1248,9 +1245,20 @@ fn cases() -> Vec<Case> {
             "null-me-pointers",
             F_NULL,
             S,
-            "each Model Exchange function with NULL pointers and n = 17",
-            Expect { want: Want::Rule("fmi2Error"), log: "{function}: this is a Model Exchange function" },
+            "each Model Exchange function with NULL pointers and n = 17 (a Co-Simulation instance)",
+            Expect { want: Want::Rule("fmi2Error"), log: "{function}: a function of fmi2ModelExchange only" },
             Run::Custom(model_exchange_with_null_pointers),
+        ),
+        c(
+            "me-misuse",
+            F_ME,
+            None,
+            "a Model Exchange instance of the plant in Continuous-Time Mode: each vector function with a wrong count and with NULL, non-finite states and time, Co-Simulation functions, a tunable parameter, Knowns and Unknowns of the wrong kind, an event iteration out of Event Mode",
+            rule(
+                "fmi2Error with the reason, then fmi2Reset and a new initialization give the derivatives of a fresh instance to the bit (the controller has no Model Exchange: row inst-type-me)",
+                "the argument, the expected and the actual value",
+            ),
+            Run::Custom(model_exchange_misuse),
         ),
         // ---- value counts ----
         c(
@@ -1534,22 +1542,11 @@ fn cases() -> Vec<Case> {
             F_COUNT,
             S,
             "fmi2GetDirectionalDerivative(c, vr, SIZE_MAX / 2, vr, SIZE_MAX / 2, dv, dz) (one element each; the arrays are never read)",
-            err("fmi2GetDirectionalDerivative: providesDirectionalDerivative is false"),
-            Run::Call(|x| {
-                let (vr, dv, mut dz) = ([x.input()], [1.0], [0.0]);
-                let n = usize::MAX / 2;
-                unsafe {
-                    (x.api().get_directional_derivative)(
-                        x.c(),
-                        vr.as_ptr(),
-                        n,
-                        vr.as_ptr(),
-                        n,
-                        dv.as_ptr(),
-                        dz.as_mut_ptr(),
-                    )
-                }
-            }),
+            rule(
+                "fmi2Error: the controller says its capability is missing, the plant refuses the length",
+                "fmi2GetDirectionalDerivative: providesDirectionalDerivative is false (controller), argument vUnknown_ref has length 9223372036854775807, but (plant)",
+            ),
+            Run::Custom(count_isize_directional),
         ),
         c(
             "count-misaligned",
@@ -2047,6 +2044,8 @@ fn deserialize(x: &Ctx<'_, '_>, bytes: &[c_char]) -> u32 {
 /// One instance function, called with valid arguments in every state.
 struct Function {
     name: &'static str,
+    /// `in_allowed` for the plant where it differs (it provides directional derivatives).
+    plant: Option<Expect>,
     /// Where the call succeeds (or fails for its own reason, `in_allowed`): letters of
     /// [`Reach::letter`]. Elsewhere: fmi2Error, "`<name>`: not allowed in state `<state>`".
     allowed: &'static str,
@@ -2068,9 +2067,9 @@ fn functions() -> Vec<Function> {
         call: &'static str,
         run: fn(&Ctx<'_, '_>) -> u32,
     ) -> Function {
-        Function { name, allowed, in_allowed, call, run }
+        Function { name, plant: None, in_allowed, allowed, call, run }
     }
-    let me = err("this is a Model Exchange function");
+    let me = err("a function of fmi2ModelExchange only");
     vec![
         f("fmi2SetDebugLogging", ALL, ok(), "(c, 1, 1, {\"logEvents\"})", |x| {
             x.inst.set_debug_logging(true, &["logEvents"])
@@ -2120,27 +2119,30 @@ fn functions() -> Vec<Function> {
             st
         }),
         f("fmi2DeSerializeFMUstate", ALL, ok(), "(c, bytes, n, &s), s = NULL", |x| deserialize(x, &x.h.bytes)),
-        f(
-            "fmi2GetDirectionalDerivative",
-            "NSTE",
-            err("providesDirectionalDerivative is false"),
-            "(c, {input}, 1, {output}, 1, dv, dz)",
-            |x| {
-                let (u, z, dv, mut dz) = ([x.input()], [x.output()], [1.0], [0.0]);
-                // SAFETY: `c` is live; every array has one element.
-                unsafe {
-                    (x.api().get_directional_derivative)(
-                        x.c(),
-                        z.as_ptr(),
-                        1,
-                        u.as_ptr(),
-                        1,
-                        dv.as_ptr(),
-                        dz.as_mut_ptr(),
-                    )
-                }
-            },
-        ),
+        Function {
+            plant: Some(ok()),
+            ..f(
+                "fmi2GetDirectionalDerivative",
+                "NSTE",
+                err("providesDirectionalDerivative is false"),
+                "(c, {input}, 1, {output}, 1, dv, dz)",
+                |x| {
+                    let (u, z, dv, mut dz) = ([x.input()], [x.output()], [1.0], [0.0]);
+                    // SAFETY: `c` is live; every array has one element.
+                    unsafe {
+                        (x.api().get_directional_derivative)(
+                            x.c(),
+                            z.as_ptr(),
+                            1,
+                            u.as_ptr(),
+                            1,
+                            dv.as_ptr(),
+                            dz.as_mut_ptr(),
+                        )
+                    }
+                },
+            )
+        },
         f(
             "fmi2SetRealInputDerivatives",
             "INS",
@@ -2510,6 +2512,242 @@ fn model_exchange_with_null_pointers(h: &Harness<'_>, other: &Harness<'_>, case:
         sub_case(h, other, &format!("{}-{function}", case.id), case.state, call, |st, log, _| {
             verify(&format!("{function} [{}]", h.fut.id), st, log, Want::Error, &text)
         });
+    }
+}
+
+/// A row whose refusal text differs between the FMUs: the controller declares no
+/// directional derivatives, the plant does and checks the arguments.
+fn directional_row(h: &Harness<'_>, other: &Harness<'_>, case: &Case, plant_text: &str, call: fn(&Ctx<'_, '_>) -> u32) {
+    let text = if h.fut.id == "plant" {
+        plant_text
+    } else {
+        "fmi2GetDirectionalDerivative: providesDirectionalDerivative is false"
+    };
+    sub_case(h, other, case.id, case.state, call, |st, log, _| {
+        verify(&format!("{} [{}]", case.id, h.fut.id), st, log, Want::Error, text)
+    });
+}
+
+fn count_isize_directional(h: &Harness<'_>, other: &Harness<'_>, case: &Case) {
+    let text = "fmi2GetDirectionalDerivative: argument vUnknown_ref has length 9223372036854775807, but";
+    directional_row(h, other, case, text, |x| {
+        let (vr, dv, mut dz) = ([x.input()], [1.0], [0.0]);
+        let n = usize::MAX / 2;
+        // SAFETY: `c` is live; the FMU refuses the lengths before it reads any array.
+        unsafe {
+            (x.api().get_directional_derivative)(x.c(), vr.as_ptr(), n, vr.as_ptr(), n, dv.as_ptr(), dz.as_mut_ptr())
+        }
+    });
+}
+
+fn null_directional(h: &Harness<'_>, other: &Harness<'_>, case: &Case) {
+    let text = "fmi2GetDirectionalDerivative: argument vUnknown_ref is NULL";
+    directional_row(h, other, case, text, |x| {
+        // SAFETY: `c` is live; the FMU refuses the NULL arrays before it reads them.
+        unsafe {
+            (x.api().get_directional_derivative)(
+                x.c(),
+                std::ptr::null(),
+                1,
+                std::ptr::null(),
+                1,
+                std::ptr::null(),
+                std::ptr::null_mut(),
+            )
+        }
+    });
+}
+
+/// `fmuType = fmi2ModelExchange`: the controller refuses (NULL, with the reason); the
+/// plant returns a component that initializes through the event iteration and computes the
+/// same derivatives as a second instance, to the bit. The Model Exchange misuse itself is
+/// the row `me-misuse`.
+fn instantiate_model_exchange(h: &Harness<'_>, _other: &Harness<'_>, case: &Case) {
+    if h.fut.id != "plant" {
+        let refused = Expect { want: Want::Null, log: case.expect.log };
+        let row = c(case.id, case.family, case.state, case.call, refused, Run::Custom(instantiate_model_exchange));
+        run_instantiate(h, &row, InstArgs { fmu_type: raw::MODEL_EXCHANGE, ..good_args(h, "inst") });
+        return;
+    }
+    let fmu = &h.fut.side.fmu;
+    let what = format!("{} [{}]", case.id, h.fut.id);
+    bump(&h.tally.calls);
+    bump(&h.tally.instances);
+    let derivatives = |name: &str| {
+        let inst = fmu.instantiate_me(name, false);
+        inst.initialize_me(None);
+        let mut dx = vec![f64::NAN; h.fut.side.md.derivatives.len()];
+        assert_eq!(inst.get_derivatives(&mut dx), OK, "{what}: {:#?}", inst.take_log());
+        assert!(inst.take_log().iter().all(|r| r.status == OK), "{what}");
+        dx.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+    };
+    assert_eq!(derivatives("me1"), derivatives("me2"), "{what}");
+}
+
+/// The row `me-misuse`: each misuse on a fresh Model Exchange instance of the plant in
+/// Continuous-Time Mode at a moving state, checked for fmi2Error and its reason; then
+/// fmi2Reset and a new initialization must give the first derivatives of a fresh instance,
+/// to the bit.
+fn model_exchange_misuse(h: &Harness<'_>, _other: &Harness<'_>, case: &Case) {
+    if h.fut.id != "plant" {
+        return;
+    }
+    let fmu = &h.fut.side.fmu;
+    let md = &h.fut.side.md;
+    let nx = md.derivatives.len();
+    let nz = md.number_of_event_indicators;
+    let first = |inst: &RawInstance<'_>| {
+        let mut dx = vec![f64::NAN; nx];
+        assert_eq!(inst.get_derivatives(&mut dx), OK, "{:#?}", inst.take_log());
+        dx.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+    };
+    let fresh = fmu.instantiate_me("plant.me-reference", false);
+    fresh.initialize_me(None);
+    let reference = first(&fresh);
+    let (tunable, input) = (md.vr("c_sig[1]"), md.vr("delta_dot_cmd[1]"));
+    let (state, der) = (md.at(md.states()[3]).vr, md.at(md.derivatives[3].index).vr);
+    type MeMisuse = (&'static str, &'static str, Box<dyn Fn(&RawInstance<'_>) -> u32>);
+    let mut rows: Vec<MeMisuse> = Vec::new();
+    for n in [0, nx - 1, nx + 1] {
+        rows.push((
+            "fmi2GetDerivatives, wrong nx",
+            "is not the number of continuous states (17",
+            Box::new(move |i| i.get_derivatives(&mut vec![0.0; n])),
+        ));
+        rows.push((
+            "fmi2GetContinuousStates, wrong nx",
+            "is not the number of continuous states (17",
+            Box::new(move |i| i.get_continuous_states(&mut vec![0.0; n])),
+        ));
+        rows.push((
+            "fmi2GetNominalsOfContinuousStates, wrong nx",
+            "is not the number of continuous states (17",
+            Box::new(move |i| i.get_nominals_of_continuous_states(&mut vec![0.0; n])),
+        ));
+        rows.push((
+            "fmi2SetContinuousStates, wrong nx",
+            "is not the number of continuous states (17",
+            Box::new(move |i| i.set_continuous_states(&vec![0.0; n])),
+        ));
+    }
+    for n in [0, nz - 1, nz + 1] {
+        rows.push((
+            "fmi2GetEventIndicators, wrong ni",
+            "is not the number of event indicators (3",
+            Box::new(move |i| i.get_event_indicators(&mut vec![0.0; n])),
+        ));
+    }
+    // SAFETY (all NULL rows): `c` is live; the FMU refuses NULL before it reads or writes.
+    rows.push((
+        "fmi2GetDerivatives(c, NULL, 17)",
+        "argument derivatives is NULL although its length is 17",
+        Box::new(move |i| unsafe { (i.fmu.api.get_derivatives)(i.c, std::ptr::null_mut(), nx) }),
+    ));
+    rows.push((
+        "fmi2GetEventIndicators(c, NULL, 3)",
+        "argument eventIndicators is NULL although its length is 3",
+        Box::new(move |i| unsafe { (i.fmu.api.get_event_indicators)(i.c, std::ptr::null_mut(), nz) }),
+    ));
+    rows.push((
+        "fmi2GetContinuousStates(c, NULL, 17)",
+        "argument x is NULL although its length is 17",
+        Box::new(move |i| unsafe { (i.fmu.api.get_continuous_states)(i.c, std::ptr::null_mut(), nx) }),
+    ));
+    rows.push((
+        "fmi2GetNominalsOfContinuousStates(c, NULL, 17)",
+        "argument x_nominal is NULL although its length is 17",
+        Box::new(move |i| unsafe { (i.fmu.api.get_nominals_of_continuous_states)(i.c, std::ptr::null_mut(), nx) }),
+    ));
+    rows.push((
+        "fmi2SetContinuousStates(c, NULL, 17)",
+        "argument x is NULL although its length is 17",
+        Box::new(move |i| unsafe { (i.fmu.api.set_continuous_states)(i.c, std::ptr::null(), nx) }),
+    ));
+    rows.push((
+        "fmi2CompletedIntegratorStep(c, 1, NULL, NULL)",
+        "argument enterEventMode is NULL",
+        Box::new(|i| unsafe {
+            (i.fmu.api.completed_integrator_step)(i.c, 1, std::ptr::null_mut(), std::ptr::null_mut())
+        }),
+    ));
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        rows.push((
+            "fmi2SetContinuousStates, a non-finite state",
+            "is not finite",
+            Box::new(move |i| {
+                let mut x = vec![0.0; nx];
+                assert_eq!(i.get_continuous_states(&mut x), OK);
+                x[10] = bad;
+                i.set_continuous_states(&x)
+            }),
+        ));
+        rows.push(("fmi2SetTime, a non-finite time", "is not finite", Box::new(move |i| i.set_time(bad))));
+        rows.push((
+            "fmi2SetReal, a non-finite input",
+            "is not finite",
+            Box::new(move |i| i.set_real(&[input], &[bad])),
+        ));
+    }
+    rows.push((
+        "fmi2SetReal of a tunable parameter",
+        "cannot be set in state ContinuousTimeMode",
+        Box::new(move |i| i.set_real(&[tunable], &[0.1])),
+    ));
+    rows.push((
+        "fmi2NewDiscreteStates",
+        "not allowed in state ContinuousTimeMode",
+        Box::new(|i| i.new_discrete_states().0),
+    ));
+    rows.push((
+        "fmi2EnterContinuousTimeMode",
+        "not allowed in state ContinuousTimeMode",
+        Box::new(|i| i.enter_continuous_time_mode()),
+    ));
+    rows.push(("fmi2DoStep", "a function of fmi2CoSimulation only", Box::new(|i| i.do_step(0.0, 0.01))));
+    rows.push(("fmi2GetRealStatus", "a function of fmi2CoSimulation only", Box::new(|i| i.last_successful_time().0)));
+    rows.push((
+        "fmi2CancelStep",
+        "a function of fmi2CoSimulation only",
+        Box::new(|i| unsafe { (i.fmu.api.cancel_step)(i.c) }),
+    ));
+    rows.push((
+        "fmi2GetDirectionalDerivative, a parameter as Known",
+        "the Knowns are inputs and continuous states",
+        Box::new(move |i| i.get_directional_derivative(&[der], &[tunable], &[1.0], &mut [0.0])),
+    ));
+    rows.push((
+        "fmi2GetDirectionalDerivative, an input as Unknown",
+        "not an output or a state derivative",
+        Box::new(move |i| i.get_directional_derivative(&[input], &[state], &[1.0], &mut [0.0])),
+    ));
+    rows.push((
+        "fmi2GetDirectionalDerivative, a non-finite seed",
+        "dvKnown[0] = NaN is not finite",
+        Box::new(move |i| i.get_directional_derivative(&[der], &[state], &[f64::NAN], &mut [0.0])),
+    ));
+    for (k, (what, text, call)) in rows.iter().enumerate() {
+        let inst = fmu.instantiate_me(&format!("plant.me-misuse-{k}"), false);
+        inst.initialize_me(None);
+        // Move off the initial state first, so that a refused call must keep a moving one.
+        assert_eq!(inst.set_real(&[input], &[0.1]), OK);
+        assert_eq!(inst.set_time(0.25), OK);
+        inst.take_log();
+        let st = call(&inst);
+        bump(&h.tally.calls);
+        let log = inst.take_log();
+        h.tally.records.set(h.tally.records.get() + log.len());
+        for r in &log {
+            if let Some(p) = record_problem(r, &format!("plant.me-misuse-{k}")) {
+                panic!("{} {what}: {p}", case.id);
+            }
+        }
+        verify(&format!("{} {what} [plant]", case.id), st, &log, Want::Error, text);
+        bump(&h.tally.errors);
+        assert_eq!(inst.reset(), OK, "{what}");
+        inst.initialize_me(None);
+        assert_eq!(first(&inst), reference, "{} {what}: after fmi2Reset the derivatives differ", case.id);
+        bump(&h.tally.resets);
+        bump(&h.tally.instances);
     }
 }
 
@@ -3088,8 +3326,12 @@ fn run_matrix(h: &Harness<'_>, other: &Harness<'_>) -> usize {
     for f in functions() {
         for state in STATES {
             let allowed = f.allowed.contains(state.letter());
+            let in_allowed = match f.plant {
+                Some(e) if h.fut.id == "plant" => e,
+                _ => f.in_allowed,
+            };
             let (want, text) = if allowed {
-                (f.in_allowed.want, f.in_allowed.log.to_string())
+                (in_allowed.want, in_allowed.log.to_string())
             } else {
                 (Want::Error, format!("{}: not allowed in state {}", f.name, state.name()))
             };

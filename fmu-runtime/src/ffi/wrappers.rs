@@ -620,6 +620,9 @@ pub unsafe fn new_discrete_states<M: Model>(c: fmi2Component, info: *mut fmi2Eve
     // SAFETY: see the function's contract.
     unsafe {
         with_instance::<M>(c, F, |inst| {
+            if let Err(s) = inst.call_guard(F) {
+                return s;
+            }
             let out = array_arg!(inst, F, slice_mut(info, 1), "eventInfo", "fmi2EventInfo");
             match inst.new_discrete_states() {
                 Ok(e) => {
@@ -654,6 +657,9 @@ pub unsafe fn completed_integrator_step<M: Model>(
     // SAFETY: see the function's contract.
     unsafe {
         with_instance::<M>(c, F, |inst| {
+            if let Err(s) = inst.call_guard(F) {
+                return s;
+            }
             let enter = array_arg!(inst, F, slice_mut(enter_event_mode, 1), "enterEventMode", "fmi2Boolean");
             let term = array_arg!(inst, F, slice_mut(terminate, 1), "terminateSimulation", "fmi2Boolean");
             match inst.completed_integrator_step() {
@@ -686,6 +692,9 @@ pub unsafe fn set_continuous_states<M: Model>(c: fmi2Component, x: *const fmi2Re
     // SAFETY: see the function's contract.
     unsafe {
         with_instance::<M>(c, F, |inst| {
+            if let Err(s) = inst.call_guard(F) {
+                return s;
+            }
             let x = array_arg!(inst, F, slice(x, nx), "x", "fmi2Real");
             inst.set_continuous_states(x)
         })
@@ -701,6 +710,9 @@ pub unsafe fn get_real_vector<M: Model>(c: fmi2Component, f: Func, out: *mut fmi
     // SAFETY: see the function's contract.
     unsafe {
         with_instance::<M>(c, f, |inst| {
+            if let Err(s) = inst.call_guard(f) {
+                return s;
+            }
             let arg = match f {
                 Func::GetDerivatives => "derivatives",
                 Func::GetEventIndicators => "eventIndicators",
@@ -738,6 +750,9 @@ pub unsafe fn get_directional_derivative<M: Model>(
     // SAFETY: see the function's contract.
     unsafe {
         with_instance::<M>(c, F, |inst| {
+            if let Err(s) = inst.call_guard(F) {
+                return s;
+            }
             let unknowns = array_arg!(inst, F, slice(unknown_refs, n_unknown), "vUnknown_ref", "fmi2ValueReference");
             let knowns = array_arg!(inst, F, slice(known_refs, n_known), "vKnown_ref", "fmi2ValueReference");
             let seed = array_arg!(inst, F, slice(dv_known, n_known), "dvKnown", "fmi2Real");

@@ -77,6 +77,18 @@ impl<M: Model> Instance<M> {
         self.fail(f, message)
     }
 
+    /// The state machine (and, for `fmi2GetDirectionalDerivative`, the capability) for a
+    /// Model Exchange function or the directional derivative, checked by the C layer before
+    /// it looks at any pointer argument: a call that is not allowed now is refused with that
+    /// reason, whatever its pointers.
+    pub fn call_guard(&mut self, f: Func) -> Result<(), Status> {
+        self.guard(f)?;
+        if f == Func::GetDirectionalDerivative && !M::INFO.provides_directional_derivative {
+            return Err(self.fail(f, "providesDirectionalDerivative is false"));
+        }
+        Ok(())
+    }
+
     /// The number of continuous states (0 for a Co-Simulation instance).
     pub fn number_of_states(&self) -> usize {
         self.layout.states.len()
