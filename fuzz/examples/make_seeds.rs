@@ -21,14 +21,16 @@
 use std::path::Path;
 
 use fmu_runtime::logging::NullLogger;
-use fmu_runtime::{Instance, Model};
+use fmu_runtime::{Instance, Interface, Model};
 
 fn states<M: Model>(tweak: &[(&str, f64)], inputs: &[(&str, f64)]) -> Vec<(&'static str, Vec<u8>)> {
     let guid = fmu_runtime::xml::guid::<M>();
     let vr = |name: &str| M::variables().iter().position(|v| v.name == name).expect(name) as u32;
     let mut out = Vec::new();
     for (stage, label) in ["instantiated", "initialization", "stepcomplete", "terminated"].into_iter().enumerate() {
-        let mut inst = Instance::<M>::instantiate("seed", true, &guid, None, Box::new(NullLogger), false).unwrap();
+        let mut inst =
+            Instance::<M>::instantiate("seed", Interface::CoSimulation, &guid, None, Box::new(NullLogger), false)
+                .unwrap();
         let ok = |s: fmu_runtime::Status| assert_eq!(s, fmu_runtime::Status::Ok);
         for &(n, v) in tweak {
             ok(inst.set_real(&[vr(n)], &[v]));
