@@ -7,19 +7,26 @@
 //! description) changes exactly when the description changes.
 //!
 //! Rules applied (FMI 2.0.4, §2.2 and the `fmi2ModelDescription.xsd` annotations):
-//! - child elements in schema order: `CoSimulation`, `UnitDefinitions`, `LogCategories`,
-//!   `DefaultExperiment`, `ModelVariables`, `ModelStructure`;
+//! - child elements in schema order: `ModelExchange` (for a model that declares it),
+//!   `CoSimulation`, `UnitDefinitions`, `LogCategories`, `DefaultExperiment`,
+//!   `ModelVariables`, `ModelStructure`; one `modelIdentifier` (one library) for both
+//!   interfaces, `numberOfEventIndicators` from [`ModelInfo::model_exchange`];
+//! - a state derivative carries `derivative` (the 1-based index of its state) and is listed,
+//!   in table order, under `ModelStructure/Derivatives` with its dependencies on inputs and
+//!   continuous states; a state's `nominal` is written when the table gives one;
 //! - `UnitDefinitions` declares exactly the units the variables use, with all their
 //!   display units (FMPy refuses undeclared units);
 //! - `start` is written unless the (effective) `initial` is `calculated`;
 //! - `ModelStructure/Outputs` lists every output in index order, with
-//!   `dependencies=""` for outputs that depend on no input and the sorted 1-based indices
-//!   of the inputs otherwise. At a communication point the Knowns of an output are the
-//!   inputs, the continuous states and the independent variable (XSD, `fmi2VariableDependency`);
-//!   a co-simulation FMU without `<Derivatives>` has no states to name, so only inputs
-//!   appear. `dependenciesKind` is written (all `dependent`) only when the list is not empty;
-//! - `ModelStructure/InitialUnknowns` lists the outputs whose `initial` is `approx` or
-//!   `calculated` (there are no calculated parameters and no exposed states), each with a
+//!   `dependencies=""` for outputs that depend on no Known and the sorted 1-based indices
+//!   of the inputs and continuous states otherwise (XSD, `fmi2VariableDependency`: the
+//!   Knowns of an output are the inputs, the continuous states and the independent
+//!   variable; an output that is itself a state lists nothing). A model without
+//!   `<Derivatives>` has no states to name, so only inputs appear. `dependenciesKind` is
+//!   written (all `dependent`) only when the list is not empty;
+//! - `ModelStructure/InitialUnknowns` lists the outputs and state derivatives whose
+//!   `initial` is `approx` or `calculated` (there are no calculated parameters; this
+//!   project's states are outputs), each with a
 //!   `dependencies` list ([`initial_unknown_dependencies`]). The Knowns of an initial unknown
 //!   are the inputs, the variables with `initial="exact"` and the independent variable (XSD
 //!   annotation of `InitialUnknowns/Unknown`). The inputs listed are those of the output at
@@ -365,8 +372,9 @@ fn render(info: &ModelInfo, vars: &[Variable], units: &[UnitDef], guid: &str) ->
         .children();
 
     if info.model_exchange.is_some() {
-        // completedIntegratorStepNotNeeded: the model has no step events, and masters
-        // disagree on when they call fmi2CompletedIntegratorStep (docs/MODEL-EXCHANGE.md).
+        // completedIntegratorStepNotNeeded: the runtime has no step events, and masters
+        // disagree on when they call fmi2CompletedIntegratorStep (FMPy per output
+        // interval, OMSimulator before updating time and inputs).
         Tag::open(&mut out, 1, "ModelExchange")
             .attr("modelIdentifier", info.model_identifier)
             .attr_bool("needsExecutionTool", false)
