@@ -41,7 +41,7 @@ pub(super) fn clamp_nopanic<S: Scalar>(v: S, lo: f64, hi: f64) -> S {
 ///
 /// The unit-norm form of (7) is used as written; `q` is not normalised here (the state is
 /// re-normalised after every internal step, and intermediate RK4 stages stay within the
-/// step's truncation error of unit norm).
+/// step's truncation error of unit norm; [`me_derivatives`] passes `q / |q|`).
 pub fn rotation<S: Scalar>(q: &[S; 4]) -> [[S; 3]; 3] {
     let [x1, x2, x3, eta] = *q;
     let (one, two) = (S::c(1.0), S::c(2.0));

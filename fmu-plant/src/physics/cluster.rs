@@ -28,7 +28,7 @@ pub(super) fn sincos4<S: Scalar>(delta: &[S; 4]) -> ([S; 4], [S; 4]) {
 }
 
 /// (12) from `cb = cos beta`, `sb = sin beta` and the sines `s` and cosines `c` of the gimbal
-/// angles: the one place the formula lives ([`cmg_momentum`], the RK4 stages, [`outputs`]).
+/// angles: the one place the formula lives ([`cmg_momentum`], the RK4 stages, [`outputs()`]).
 ///
 /// `cb`, `sb` and `j0` are parameters (constants for a [`Dual`] evaluation).
 pub(super) fn momentum_from<S: Scalar>(cb: f64, sb: f64, j0: f64, s: &[S; 4], c: &[S; 4]) -> [S; 3] {

@@ -11,8 +11,8 @@
 //! generic functions keep the order of every operation of the former `f64` code (constants
 //! are lifted with [`Scalar::c`] in place, `S::c(a) * x` where the code had `a * x`), so their
 //! `f64` monomorphisation performs the same floating-point operations in the same order and
-//! gives the same bits (and the same machine code: all methods are `#[inline]` identities or
-//! direct calls; no allocation, no dynamic dispatch).
+//! gives the same bits, at the same cost (all methods are `#[inline]` identities or direct
+//! calls; no allocation, no dynamic dispatch).
 //!
 //! # Derivative conventions of [`Dual`]
 //!

@@ -9,7 +9,12 @@
 //!   effectiveness, stuck gimbal: [`applied_rates`]),
 //! * a classic fourth-order Runge-Kutta step with quaternion re-normalisation
 //!   ([`rk4_step`]) and a fixed-substep driver for one communication step ([`advance`]),
-//! * the quantities the paper plots ([`outputs`]).
+//! * the quantities the paper plots ([`outputs()`]),
+//! * for Model Exchange (docs/MODEL.md §1.11): the right-hand side with quaternion norm
+//!   stabilisation and a latched disturbance sign ([`me_derivatives`], [`outputs_with_sign`],
+//!   [`latch_sign`], [`me_event_indicators`]) and its exact directional derivatives
+//!   ([`me_jvp`]), by forward-mode AD: the equations are generic over a [`Scalar`], `f64`
+//!   (bit for bit the former code) or [`Dual`].
 //!
 //! Files (every public item is re-exported here, so paths are `physics::X`):
 //! - `params.rs`: [`Params`] with its presets, [`Inputs`], the defaults;
@@ -18,9 +23,12 @@
 //! - `rhs.rs`: the right-hand side [`derivatives`], the mass matrix and its block LU;
 //! - `integrate.rs`: [`rk4_step`], [`substep_count`], [`advance`];
 //! - `faults.rs`: the gimbal actuator model with its faults ([`applied_rates`]);
-//! - `outputs.rs`: [`Outputs`] and [`outputs`];
+//! - `outputs.rs`: [`Outputs`] and [`outputs()`];
 //! - `algebra.rs`: the rotation `E(q)`, Euler angles, `sign0` and small vector products;
-//! - `tests.rs`: the tests of all of the above.
+//! - `dual.rs`: [`Scalar`] and [`Dual`], with the bit-identity argument and the derivative
+//!   conventions at kinks;
+//! - `me.rs`: the Model Exchange right-hand side, its derivatives and event indicators;
+//! - `tests.rs`: the tests of all of the above; `me_tests.rs`: those of `dual.rs` and `me.rs`.
 //!
 //! # Conventions
 //!

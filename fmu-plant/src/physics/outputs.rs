@@ -1,8 +1,8 @@
-//! The quantities the paper plots ([`outputs`], docs/MODEL.md §1.9).
+//! The quantities the paper plots ([`outputs()`], docs/MODEL.md §1.9).
 
 use super::*;
 
-/// The quantities the paper plots, see [`outputs`]. Generic over the scalar for the
+/// The quantities the paper plots, see [`outputs()`]. Generic over the scalar for the
 /// derivatives of the outputs ([`me_jvp`]); `Outputs` is `Outputs<f64>`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Outputs<S = f64> {
@@ -46,8 +46,8 @@ pub fn outputs(p: &Params, t: f64, x: &[f64; NX], u: &Inputs) -> Outputs {
     outputs_with_sign(p, t, x, u, &rate_signs(x))
 }
 
-/// [`outputs`] with the disturbance's sign given (`d = c_sig .* sgn + a_d .* sin(w_d t)`):
-/// the Model Exchange outputs with the latched sign ([`latch_sign`]). Bit for bit [`outputs`]
+/// [`outputs()`] with the disturbance's sign given (`d = c_sig .* sgn + a_d .* sin(w_d t)`):
+/// the Model Exchange outputs with the latched sign ([`latch_sign`]). Bit for bit [`outputs()`]
 /// when `sgn` is `sign0(nu2)`.
 pub fn outputs_with_sign(p: &Params, t: f64, x: &[f64; NX], u: &Inputs, sgn: &[f64; 3]) -> Outputs {
     outputs_with(p, t, &StepConst::new(p, u), x, sgn)

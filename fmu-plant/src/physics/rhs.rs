@@ -193,7 +193,7 @@ pub fn derivatives(p: &Params, t: f64, x: &[f64; NX], u: &Inputs) -> [f64; NX] {
 }
 
 /// `sign0` of each body rate `nu2[k]` of `x`: the sign the Co-Simulation path multiplies
-/// `c_sig` with (in [`derivatives`], every RK4 stage and [`outputs`]).
+/// `c_sig` with (in [`derivatives`], every RK4 stage and [`outputs()`]).
 pub(super) fn rate_signs(x: &[f64; NX]) -> [f64; 3] {
     core::array::from_fn(|k| sign0(x[I_NU2 + k]))
 }
