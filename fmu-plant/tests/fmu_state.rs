@@ -13,7 +13,7 @@ fn suite() -> StateSuite<M> {
         instance_name: "plant",
         model_identifier: "AuvCmgPlant",
         n_variables: VARIABLES.len(),
-        n_states: auv_cmg_plant::physics::NX,
+        n_states: auv_cmg_plant::model::NS,
         output_vrs: output_vrs(),
         input_vrs: input_vrs(),
         input_at,
