@@ -10,9 +10,11 @@
 #   docs/PERFORMANCE.md   bash scripts/bench.sh, then scripts/bench_table.py table --doc ~5 min
 #   docs/RELIABILITY.md   bash scripts/reliability_doc.sh (misuse table, valgrind, fuzz) ~10 min
 #   docs/CAMPAIGN.md      bash scripts/campaign-study.sh (574 runs)                       ~25-30 min
+#   docs/LINEARIZATION.md, cargo run --release -p fmu-host --bin linearize              (~1 s)
+#     docs/linearization.json
 #                                        * on the 2-core machine, idle, with the build done
 #
-#   bash scripts/regen-docs.sh [--only claims,momentum,cross,perf,reliability,campaign]
+#   bash scripts/regen-docs.sh [--only claims,momentum,cross,perf,reliability,campaign,linearization]
 #   bash scripts/regen-docs.sh --tiny     # every generator on a tiny configuration, into
 #                                         # copies of the documents (target/regen-tiny/);
 #                                         # tests the machinery, changes no document
@@ -25,7 +27,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$(dirname "${BASH_SOURCE[0]}")/cargo-env.sh"
 cd "$root"
-only="claims,momentum,cross,perf,reliability,campaign"
+only="claims,momentum,cross,perf,reliability,campaign,linearization"
 tiny=0
 while [ $# -gt 0 ]; do
     case "$1" in
@@ -61,7 +63,7 @@ if [ "$tiny" = 1 ]; then
     rm -rf "$tmp"
     mkdir -p "$tmp"
     cp docs/CLAIMS.md docs/claims.json docs/MOMENTUM.md docs/CROSS-TOOL.md docs/PERFORMANCE.md \
-        docs/RELIABILITY.md docs/CAMPAIGN.md "$tmp/"
+        docs/RELIABILITY.md docs/CAMPAIGN.md docs/LINEARIZATION.md docs/linearization.json "$tmp/"
     want claims && step claims "$py" scripts/claims.py --stop 2 --out "$tmp/CLAIMS.md" --json "$tmp/claims.json"
     want momentum && step momentum "$py" scripts/momentum_doc.py --quick --doc "$tmp/MOMENTUM.md"
     # Renders the committed references only (a re-baseline takes minutes and rewrites reference/).
@@ -81,8 +83,10 @@ if [ "$tiny" = 1 ]; then
         fi
     fi
     want campaign && step campaign bash scripts/campaign-study.sh --tiny --out-dir "$tmp/campaign" --doc "$tmp/CAMPAIGN.md"
+    want linearization && step linearization cargo run --release -q -p fmu-host --bin linearize -- \
+        --doc "$tmp/LINEARIZATION.md" --json "$tmp/linearization.json" >/dev/null
     echo "== changed in the copies ($tmp):"
-    for f in "$tmp"/*.md "$tmp"/claims.json; do
+    for f in "$tmp"/*.md "$tmp"/claims.json "$tmp"/linearization.json; do
         base="$(basename "$f")"
         src="docs/$base"
         n="$(diff "$src" "$f" | grep -c '^[<>]' || true)"
@@ -98,6 +102,7 @@ else
     fi
     want reliability && step reliability bash scripts/reliability_doc.sh
     want campaign && step campaign bash scripts/campaign-study.sh
+    want linearization && step linearization cargo run --release -q -p fmu-host --bin linearize -- >/dev/null
 fi
 echo "== wall times"
 printf '   %s\n' "${times[@]}"

@@ -18,6 +18,9 @@
 //! - [`native`]: the same model code called directly (`physics::advance`, `law::advance`,
 //!   `law::outputs`), without FMI, and the same closed loop ([`native::ClosedLoop`]; a run
 //!   of given parameters sample by sample, [`native::run_recorded`]);
+//! - [`linearize`]: the plant linearized through its Model Exchange interface and
+//!   `fmi2GetDirectionalDerivative` at two trim points (A, B, C, D, eigenvalues, modes;
+//!   the `linearize` binary, docs/LINEARIZATION.md);
 //! - [`metrics`]: the metrics of a native closed-loop run ([`metrics::Metrics`],
 //!   [`metrics::run_metrics`]; definitions in docs/GAINS.md), the one Rust metrics module,
 //!   used by `study`;
@@ -35,6 +38,8 @@
 //!
 //! Binaries: `closed_loop_c_abi` (the C-ABI loop under valgrind, `scripts/valgrind.sh`),
 //! `cross_master` (an independent master on the `fmi` crate, `scripts/cross_check.py`),
+//! `me_master` (the plant through Model Exchange with the master's own RK4, on the `fmi`
+//! crate; open loop or the Case 1 loop), `linearize` (docs/LINEARIZATION.md),
 //! `run_plant_csv` (the plant driven from a CSV file), `profile-loop` (the Case 1 loop for
 //! a profiler, docs/PERFORMANCE.md), `study` (the native research tool of docs/MOMENTUM.md
 //! and docs/GAINS.md: closed-loop runs, metrics, momentum budget, workspace, J0 and
@@ -42,6 +47,7 @@
 
 pub mod closed_loop;
 pub mod fmu_state;
+pub mod linearize;
 pub mod md;
 pub mod metrics;
 pub mod native;
