@@ -195,7 +195,7 @@ fn directional_derivatives_match_finite_differences_and_the_declared_structure()
             for (j, &k) in knowns.iter().enumerate() {
                 let is_state = j < 17;
                 let base = if is_state { x[j] } else { u[j - 17] };
-                let h = 1e-6 * base.abs().max(if is_state && j >= 10 && j < 13 { 0.1 } else { 1.0 });
+                let h = 1e-6 * base.abs().max(if is_state && (10..13).contains(&j) { 0.1 } else { 1.0 });
                 let at = |d: f64| {
                     let (mut xs, mut us) = (x.clone(), u.clone());
                     if is_state {

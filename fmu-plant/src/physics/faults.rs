@@ -35,12 +35,17 @@ pub fn clamp_rates<S: Scalar>(rate_max: f64, cmd: &[S; 4]) -> [S; 4] {
 /// `dead_zone` yields NaN; an infinite command stays infinite (the clamp then limits it).
 ///
 /// Generic over the scalar (the dead zone is a parameter; the branches compare the real
-/// part): at the edge `|cmd| = d` the command is inside the band, so a [`Dual`] tangent there
-/// is 0; outside the band the slope is 1.
+/// part): at the edge `|cmd| = d > 0` the command is inside the band, so a [`Dual`] tangent
+/// there is 0; outside the band the slope is 1; with `d = 0` the slope is 1 everywhere.
 pub fn apply_dead_zone<S: Scalar>(dead_zone: f64, cmd: &[S; 4]) -> [S; 4] {
     let d = dead_zone.abs();
     cmd.map(|c| {
-        if c.re().abs() <= d {
+        // No dead zone: the identity, slope 1 also at a zero command (the band below is then
+        // the single point 0, and its slope 0 would be wrong there). The values are bit for
+        // bit those of the branches below with d = 0 (a zero keeps its sign, c - 0 = c).
+        if d == 0.0 {
+            c
+        } else if c.re().abs() <= d {
             S::c(0.0_f64.copysign(c.re()))
         } else if c.re() > 0.0 {
             c - S::c(d)
