@@ -1,6 +1,7 @@
 //! Driving the packaged plant through the `fmi` crate: value references by name, and a
 //! fixed-step co-simulation loop shared by the lifecycle, thread and CSV tests.
 
+use std::fmt::Write as _;
 use std::path::Path;
 
 use fmi::fmi2::import::Fmi2Import;
@@ -256,6 +257,71 @@ pub fn fmt_g17(x: f64) -> String {
         let fixed = format!("{:.*}", (P - 1 - exp) as usize, x);
         strip(&fixed).to_string()
     }
+}
+
+/// The rows the `fmi`-crate masters record (`cross_master`, `me_master`): `times[k]` and
+/// `rows[k][c]` for column `c`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Recording {
+    pub columns: Vec<String>,
+    pub times: Vec<f64>,
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl Recording {
+    /// Whether the two recordings are equal to the bit.
+    pub fn bit_identical(&self, other: &Recording) -> bool {
+        let bits =
+            |r: &Recording| r.times.iter().chain(r.rows.iter().flatten()).map(|x| x.to_bits()).collect::<Vec<_>>();
+        self.columns == other.columns && self.rows.len() == other.rows.len() && bits(self) == bits(other)
+    }
+
+    /// The recording as CSV: `"time","plant.q[1]",...`, values like C's `%.17g`.
+    pub fn to_csv(&self) -> String {
+        let mut out = String::with_capacity(32 * (self.columns.len() + 1) * (self.rows.len() + 1));
+        out.push_str("\"time\"");
+        for c in &self.columns {
+            let _ = write!(out, ",\"{c}\"");
+        }
+        out.push('\n');
+        for (t, row) in self.times.iter().zip(&self.rows) {
+            out.push_str(&fmt_g17(*t));
+            for x in row {
+                out.push(',');
+                out.push_str(&fmt_g17(*x));
+            }
+            out.push('\n');
+        }
+        out
+    }
+
+    /// The column called `name`.
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let k = self.columns.iter().position(|c| c == name)?;
+        Some(self.rows.iter().map(|r| r[k]).collect())
+    }
+}
+
+/// Reads a CSV written like [`Recording::to_csv`] (a quoted header whose first column is
+/// `time`, then numbers): the column names after `time`, the times, the rows.
+pub fn read_csv(path: &std::path::Path) -> Result<(Vec<String>, Vec<f64>, Vec<Vec<f64>>), String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut lines = text.lines();
+    let header: Vec<String> =
+        lines.next().unwrap_or_default().split(',').map(|c| c.trim().trim_matches('"').to_owned()).collect();
+    if header.first().map(String::as_str) != Some("time") {
+        return Err(format!("{}: the first column is not time", path.display()));
+    }
+    let (mut times, mut rows) = (Vec::new(), Vec::new());
+    for (k, line) in lines.filter(|l| !l.is_empty()).enumerate() {
+        let v: Vec<f64> = line
+            .split(',')
+            .map(|c| c.trim().parse().map_err(|e| format!("{}: row {}: {c:?}: {e}", path.display(), k + 1)))
+            .collect::<Result<_, _>>()?;
+        times.push(v[0]);
+        rows.push(v[1..].to_vec());
+    }
+    Ok((header[1..].to_vec(), times, rows))
 }
 
 #[cfg(test)]

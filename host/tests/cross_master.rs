@@ -58,19 +58,8 @@ fn reference_path(name: &str) -> PathBuf {
 
 /// A reference CSV: quoted names, first column time.
 fn read_csv(path: &PathBuf) -> (Vec<String>, Vec<f64>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| {
-        panic!("{}: {e}\nwrite the references with: python scripts/cross_check.py --rebaseline", path.display())
-    });
-    let mut lines = text.lines();
-    let header: Vec<String> = lines.next().unwrap().split(',').map(|c| c.trim().trim_matches('"').to_owned()).collect();
-    assert_eq!(header[0], "time");
-    let (mut times, mut rows) = (Vec::new(), Vec::new());
-    for line in lines.filter(|l| !l.is_empty()) {
-        let v: Vec<f64> = line.split(',').map(|c| c.trim().parse().unwrap()).collect();
-        times.push(v[0]);
-        rows.push(v[1..].to_vec());
-    }
-    (header[1..].to_vec(), times, rows)
+    fmu_host::sim::read_csv(path)
+        .unwrap_or_else(|e| panic!("{e}\nwrite the references with: python scripts/cross_check.py --rebaseline"))
 }
 
 #[allow(clippy::too_many_arguments)]

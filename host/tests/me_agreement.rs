@@ -228,16 +228,7 @@ fn cs_closed_loop(plant: &Side, ctrl: &Side, h_max: f64, columns: &[String]) -> 
 /// `reference/closed_loop/Case1_ref.csv`: its columns, times and rows.
 fn reference() -> (Vec<String>, Vec<f64>, Vec<Vec<f64>>) {
     let path: PathBuf = paths::workspace_root().join("reference").join("closed_loop").join("Case1_ref.csv");
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let mut lines = text.lines();
-    let header: Vec<String> = lines.next().unwrap().split(',').map(|c| c.trim().trim_matches('"').to_owned()).collect();
-    let (mut times, mut rows) = (Vec::new(), Vec::new());
-    for line in lines.filter(|l| !l.is_empty()) {
-        let v: Vec<f64> = line.split(',').map(|c| c.trim().parse().unwrap()).collect();
-        times.push(v[0]);
-        rows.push(v[1..].to_vec());
-    }
-    (header[1..].to_vec(), times, rows)
+    fmu_host::sim::read_csv(&path).unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]

@@ -22,11 +22,10 @@
 //! controller's command, and once more after both left Initialization Mode.
 
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
-use fmu_host::sim::{Fmu, fmt_g17, time_at};
+use fmu_host::sim::{Fmu, time_at};
 
 /// Plant outputs wired to the controller inputs of the same names (docs/SYSTEMS.md).
 pub const PLANT_TO_CONTROLLER: &[(&str, usize)] = &[("q", 4), ("nu1", 3), ("nu2", 3), ("delta", 4)];
@@ -332,47 +331,8 @@ pub struct Run<'a> {
     pub instance_suffix: &'a str,
 }
 
-/// The recorded rows: `times[k]` and `rows[k][c]` for column `c` of [`Run::columns`].
-#[derive(Clone, Debug, PartialEq)]
-pub struct Recording {
-    pub columns: Vec<String>,
-    pub times: Vec<f64>,
-    pub rows: Vec<Vec<f64>>,
-}
-
-impl Recording {
-    /// Whether the two recordings are equal to the bit.
-    pub fn bit_identical(&self, other: &Recording) -> bool {
-        let bits =
-            |r: &Recording| r.times.iter().chain(r.rows.iter().flatten()).map(|x| x.to_bits()).collect::<Vec<_>>();
-        self.columns == other.columns && self.rows.len() == other.rows.len() && bits(self) == bits(other)
-    }
-
-    /// The recording as CSV: `"time","plant.q[1]",...`, values like C's `%.17g`.
-    pub fn to_csv(&self) -> String {
-        let mut out = String::with_capacity(32 * (self.columns.len() + 1) * (self.rows.len() + 1));
-        out.push_str("\"time\"");
-        for c in &self.columns {
-            let _ = write!(out, ",\"{c}\"");
-        }
-        out.push('\n');
-        for (t, row) in self.times.iter().zip(&self.rows) {
-            out.push_str(&fmt_g17(*t));
-            for x in row {
-                out.push(',');
-                out.push_str(&fmt_g17(*x));
-            }
-            out.push('\n');
-        }
-        out
-    }
-
-    /// The column called `name`.
-    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
-        let k = self.columns.iter().position(|c| c == name)?;
-        Some(self.rows.iter().map(|r| r[k]).collect())
-    }
-}
+/// The recorded rows (the one table type of both `fmi`-crate masters).
+pub use fmu_host::sim::Recording;
 
 fn ok(what: &str, r: Result<Fmi2Res, Fmi2Error>) -> Result<(), String> {
     match r {

@@ -35,12 +35,11 @@
 //! event iteration, Continuous-Time Mode.
 
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 
 use fmi::EventFlags;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS, InstanceME, ModelExchange};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
-use fmu_host::sim::{Fmu, fmt_g17, time_at};
+use fmu_host::sim::{Fmu, time_at};
 
 /// Plant outputs wired to the controller inputs of the same names (`fmu_host::wiring`).
 pub const PLANT_TO_CONTROLLER: [&str; 14] = [
@@ -121,9 +120,8 @@ pub struct Options {
 /// The recorded rows and what the run counted.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Recording {
-    pub columns: Vec<String>,
-    pub times: Vec<f64>,
-    pub rows: Vec<Vec<f64>>,
+    /// The rows, as `cross_master` records them (`Deref` gives their fields and methods).
+    pub table: fmu_host::sim::Recording,
     /// Event iterations after Initialization Mode (always 1).
     pub initial_event_iterations: usize,
     /// Events handled at communication points after t = 0 (indicator sign changes,
@@ -138,30 +136,16 @@ pub struct Recording {
     pub max_norm_drift: f64,
 }
 
-impl Recording {
-    /// The recording as CSV: `"time","plant.q[1]",...`, values like C's `%.17g`.
-    pub fn to_csv(&self) -> String {
-        let mut out = String::with_capacity(24 * (self.columns.len() + 1) * (self.rows.len() + 1));
-        out.push_str("\"time\"");
-        for c in &self.columns {
-            let _ = write!(out, ",\"{c}\"");
-        }
-        out.push('\n');
-        for (t, row) in self.times.iter().zip(&self.rows) {
-            out.push_str(&fmt_g17(*t));
-            for x in row {
-                out.push(',');
-                out.push_str(&fmt_g17(*x));
-            }
-            out.push('\n');
-        }
-        out
+impl std::ops::Deref for Recording {
+    type Target = fmu_host::sim::Recording;
+    fn deref(&self) -> &Self::Target {
+        &self.table
     }
+}
 
-    /// The column called `name`.
-    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
-        let k = self.columns.iter().position(|c| c == name)?;
-        Some(self.rows.iter().map(|r| r[k]).collect())
+impl std::ops::DerefMut for Recording {
+    fn deref_mut(&mut self) -> &mut Self::Target {
+        &mut self.table
     }
 }
 
@@ -396,9 +380,7 @@ pub fn run(plant_fmu: &Fmu, drive: Drive<'_>, opts: &Options) -> Result<Recordin
     let cv: Vec<u32> = rec_c.iter().map(|r| r.1).collect();
     let (mut pb, mut cb) = (vec![0.0; pv.len()], vec![0.0; cv.len()]);
     let mut rec = Recording {
-        columns: opts.columns.clone(),
-        times: Vec::new(),
-        rows: Vec::new(),
+        table: fmu_host::sim::Recording { columns: opts.columns.clone(), times: Vec::new(), rows: Vec::new() },
         initial_event_iterations: 1,
         events: 0,
         new_discrete_states_calls: 0,
