@@ -303,8 +303,8 @@ impl Recording {
 }
 
 /// Reads a CSV written like [`Recording::to_csv`] (a quoted header whose first column is
-/// `time`, then numbers): the column names after `time`, the times, the rows.
-pub fn read_csv(path: &std::path::Path) -> Result<(Vec<String>, Vec<f64>, Vec<Vec<f64>>), String> {
+/// `time`, then numbers).
+pub fn read_csv(path: &std::path::Path) -> Result<Recording, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut lines = text.lines();
     let header: Vec<String> =
@@ -321,7 +321,7 @@ pub fn read_csv(path: &std::path::Path) -> Result<(Vec<String>, Vec<f64>, Vec<Ve
         times.push(v[0]);
         rows.push(v[1..].to_vec());
     }
-    Ok((header[1..].to_vec(), times, rows))
+    Ok(Recording { columns: header[1..].to_vec(), times, rows })
 }
 
 #[cfg(test)]

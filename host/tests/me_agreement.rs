@@ -228,7 +228,8 @@ fn cs_closed_loop(plant: &Side, ctrl: &Side, h_max: f64, columns: &[String]) -> 
 /// `reference/closed_loop/Case1_ref.csv`: its columns, times and rows.
 fn reference() -> (Vec<String>, Vec<f64>, Vec<Vec<f64>>) {
     let path: PathBuf = paths::workspace_root().join("reference").join("closed_loop").join("Case1_ref.csv");
-    fmu_host::sim::read_csv(&path).unwrap_or_else(|e| panic!("{e}"))
+    let r = fmu_host::sim::read_csv(&path).unwrap_or_else(|e| panic!("{e}"));
+    (r.columns, r.times, r.rows)
 }
 
 #[test]
