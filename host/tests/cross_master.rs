@@ -57,9 +57,10 @@ fn reference_path(name: &str) -> PathBuf {
 }
 
 /// A reference CSV: quoted names, first column time.
-fn read_csv(path: &PathBuf) -> (Vec<String>, Vec<f64>, Vec<Vec<f64>>) {
-    fmu_host::sim::read_csv(path)
-        .unwrap_or_else(|e| panic!("{e}\nwrite the references with: python scripts/cross_check.py --rebaseline"))
+fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<f64>, Vec<Vec<f64>>) {
+    let r = fmu_host::sim::read_csv(path)
+        .unwrap_or_else(|e| panic!("{e}\nwrite the references with: python scripts/cross_check.py --rebaseline"));
+    (r.columns, r.times, r.rows)
 }
 
 #[allow(clippy::too_many_arguments)]
