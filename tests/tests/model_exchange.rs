@@ -349,3 +349,308 @@ fn case_2_sign_switches_reach_the_master_as_state_events() {
     assert_ne!(d0, inst.get_real(&d).1, "the disturbance followed the latch");
     eprintln!("Case 2 from rest, 2 s of Euler: {events} state events, {latched_changes} changed the latched signs");
 }
+
+// ---- the Model Exchange state machine through the C ABI -----------------------------------
+
+/// The states of a Model Exchange instance a master can reach through the C ABI (Fatal only
+/// by a panic inside the FMU: `tests/tests/panic_path.rs`), by letter.
+const ME_STATES: [(char, &str); 6] = [
+    ('I', "Instantiated"),
+    ('N', "InitializationMode"),
+    ('V', "EventMode"),
+    ('C', "ContinuousTimeMode"),
+    ('T', "Terminated"),
+    ('E', "Error"),
+];
+
+/// Where each function is allowed in a Model Exchange instance, written from FMI 2.0.4
+/// §3.2.3 independently of the runtime's table, with this project's documented deviations
+/// (`fmi2Terminate` also in Instantiated, InitializationMode and Terminated; the FMU state
+/// functions also in Instantiated). `None`: a Co-Simulation function, refused in every state.
+fn me_allowed(function: &str) -> Option<&'static str> {
+    Some(match function {
+        "fmi2SetDebugLogging" | "fmi2Reset" => "INVCTE",
+        "fmi2SetupExperiment" | "fmi2EnterInitializationMode" => "I",
+        "fmi2ExitInitializationMode" => "N",
+        "fmi2Terminate" => "INVCT",
+        "fmi2GetReal" | "fmi2GetInteger" | "fmi2GetBoolean" | "fmi2GetString" => "NVCTE",
+        "fmi2SetReal" | "fmi2SetInteger" | "fmi2SetBoolean" | "fmi2SetString" => "INVC",
+        "fmi2GetFMUstate"
+        | "fmi2SetFMUstate"
+        | "fmi2FreeFMUstate"
+        | "fmi2SerializedFMUstateSize"
+        | "fmi2SerializeFMUstate"
+        | "fmi2DeSerializeFMUstate" => "INVCTE",
+        "fmi2GetDirectionalDerivative" => "NVCTE",
+        "fmi2EnterEventMode" | "fmi2SetTime" => "VC",
+        "fmi2NewDiscreteStates" | "fmi2EnterContinuousTimeMode" => "V",
+        "fmi2CompletedIntegratorStep" | "fmi2SetContinuousStates" => "C",
+        "fmi2GetEventIndicators" | "fmi2GetContinuousStates" => "NVCTE",
+        "fmi2GetDerivatives" => "VCTE",
+        "fmi2GetNominalsOfContinuousStates" => "IVCTE",
+        _ => return None,
+    })
+}
+
+fn reach<'a>(p: &'a Plant, name: &str, state: char) -> RawInstance<'a> {
+    let inst = p.raw.instantiate_me(name, false);
+    if state == 'I' {
+        return inst;
+    }
+    ok("setup", inst.setup(None, 0.0, None), &inst);
+    ok("enter", inst.enter_init(), &inst);
+    if state == 'N' {
+        return inst;
+    }
+    ok("exit", inst.exit_init(), &inst);
+    if state == 'V' {
+        return inst;
+    }
+    let (s, _) = inst.new_discrete_states();
+    ok("newDiscreteStates", s, &inst);
+    ok("enterContinuousTimeMode", inst.enter_continuous_time_mode(), &inst);
+    // Leave the initial point, so that what follows is checked at a moving state.
+    ok("setReal", inst.set_real(&[p.md.vr("delta_dot_cmd[1]")], &[0.1]), &inst);
+    ok("setTime", inst.set_time(0.125), &inst);
+    match state {
+        'C' => {}
+        'T' => ok("terminate", inst.terminate(), &inst),
+        'E' => assert_eq!(inst.set_time(f64::NAN), fmu_host::raw::ERROR),
+        other => unreachable!("{other}"),
+    }
+    inst.take_log();
+    inst
+}
+
+/// Every one of the 40 functions that take a live instance, in every state of a Model
+/// Exchange instance of the plant: fmi2OK exactly where [`me_allowed`] says, elsewhere
+/// fmi2Error with a record that names the function and the state (or the interface, for the
+/// Co-Simulation functions); after each call fmi2Reset and a new initialization give the
+/// first derivatives of a fresh instance, to the bit. Then FMU states across modes.
+#[test]
+fn every_function_in_every_model_exchange_state() {
+    use fmu_runtime::ffi as sys;
+    let p = Plant::load();
+    let nx = 17;
+    let fresh = p.raw.instantiate_me("reference", false);
+    fresh.initialize_me(None);
+    let derivatives = |inst: &RawInstance<'_>| {
+        let mut dx = vec![f64::NAN; nx];
+        ok("getDerivatives", inst.get_derivatives(&mut dx), inst);
+        dx.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+    };
+    let reference = derivatives(&fresh);
+    // A state saved in Continuous-Time Mode and its bytes, for the FMU state functions.
+    let keeper = reach(&p, "keeper", 'C');
+    let mut saved: sys::fmi2FMUstate = std::ptr::null_mut();
+    ok("getFMUstate", keeper.get_fmu_state(Some(&mut saved)), &keeper);
+    let mut size = 0usize;
+    ok("size", keeper.serialized_fmu_state_size(saved, Some(&mut size)), &keeper);
+    let mut bytes = vec![0u8; size];
+    ok("serialize", keeper.serialize_fmu_state(saved, Some(&mut bytes), size), &keeper);
+    let (input, output) = (p.md.vr("delta_dot_cmd[2]"), p.md.vr("tau_cmg[1]"));
+    type Call<'k> = (&'static str, Box<dyn Fn(&RawInstance<'_>) -> u32 + 'k>);
+    let api = &p.raw.api;
+    // SAFETY (every raw call below): `i.c` is a live component of this library and every
+    // pointer passed is valid for the element count passed with it.
+    let calls: Vec<Call<'_>> = vec![
+        ("fmi2SetDebugLogging", Box::new(|i| i.set_debug_logging(true, &["logEvents"]))),
+        ("fmi2SetupExperiment", Box::new(|i| i.setup(None, 0.0, None))),
+        ("fmi2EnterInitializationMode", Box::new(|i| i.enter_init())),
+        ("fmi2ExitInitializationMode", Box::new(|i| i.exit_init())),
+        ("fmi2Terminate", Box::new(|i| i.terminate())),
+        ("fmi2Reset", Box::new(|i| i.reset())),
+        ("fmi2GetReal", Box::new(move |i| i.get_real(&[output]).0)),
+        ("fmi2GetInteger", Box::new(|i| i.get_integer(&[]).0)),
+        ("fmi2GetBoolean", Box::new(|i| i.get_boolean(&[]).0)),
+        ("fmi2GetString", Box::new(|i| i.get_string(&[]))),
+        ("fmi2SetReal", Box::new(move |i| i.set_real(&[input], &[0.05]))),
+        ("fmi2SetInteger", Box::new(|i| i.set_integer(&[], &[]))),
+        ("fmi2SetBoolean", Box::new(|i| i.set_boolean(&[], &[]))),
+        ("fmi2SetString", Box::new(|i| i.set_string(&[], &[]))),
+        (
+            "fmi2GetFMUstate",
+            Box::new(|i| {
+                let mut s: sys::fmi2FMUstate = std::ptr::null_mut();
+                let st = i.get_fmu_state(Some(&mut s));
+                if !s.is_null() {
+                    assert_eq!(i.free_fmu_state(Some(&mut s)), OK);
+                }
+                st
+            }),
+        ),
+        ("fmi2SetFMUstate", Box::new(move |i| i.set_fmu_state(saved))),
+        (
+            "fmi2FreeFMUstate",
+            Box::new(|i| {
+                let mut s: sys::fmi2FMUstate = std::ptr::null_mut();
+                ok("getFMUstate (keeper)", keeper.get_fmu_state(Some(&mut s)), &keeper);
+                let st = i.free_fmu_state(Some(&mut s));
+                if !s.is_null() {
+                    assert_eq!(keeper.free_fmu_state(Some(&mut s)), OK);
+                }
+                st
+            }),
+        ),
+        (
+            "fmi2SerializedFMUstateSize",
+            Box::new(move |i| {
+                let mut n = 0usize;
+                let st = i.serialized_fmu_state_size(saved, Some(&mut n));
+                assert!(st != OK || n == size);
+                st
+            }),
+        ),
+        (
+            "fmi2SerializeFMUstate",
+            Box::new(|i| {
+                let mut b = vec![0u8; size];
+                let st = i.serialize_fmu_state(saved, Some(&mut b), size);
+                assert!(st != OK || b == bytes, "the bytes differ");
+                st
+            }),
+        ),
+        (
+            "fmi2DeSerializeFMUstate",
+            Box::new(|i| {
+                let mut s: sys::fmi2FMUstate = std::ptr::null_mut();
+                let st = i.deserialize_fmu_state(&bytes, Some(&mut s));
+                if !s.is_null() {
+                    assert_eq!(i.free_fmu_state(Some(&mut s)), OK);
+                }
+                st
+            }),
+        ),
+        (
+            "fmi2GetDirectionalDerivative",
+            Box::new(move |i| i.get_directional_derivative(&[output], &[input], &[1.0], &mut [0.0])),
+        ),
+        (
+            "fmi2SetRealInputDerivatives",
+            Box::new(move |i| unsafe {
+                (api.set_real_input_derivatives)(i.c, [input].as_ptr(), 1, [1].as_ptr(), [0.0].as_ptr())
+            }),
+        ),
+        (
+            "fmi2GetRealOutputDerivatives",
+            Box::new(move |i| unsafe {
+                (api.get_real_output_derivatives)(i.c, [output].as_ptr(), 1, [1].as_ptr(), [0.0].as_mut_ptr())
+            }),
+        ),
+        ("fmi2DoStep", Box::new(|i| i.do_step(0.0, 0.01))),
+        ("fmi2CancelStep", Box::new(move |i| unsafe { (api.cancel_step)(i.c) })),
+        ("fmi2GetStatus", Box::new(move |i| unsafe { (api.get_status)(i.c, 0, &mut 0) })),
+        ("fmi2GetRealStatus", Box::new(|i| i.last_successful_time().0)),
+        ("fmi2GetIntegerStatus", Box::new(move |i| unsafe { (api.get_integer_status)(i.c, 1, &mut 0) })),
+        ("fmi2GetBooleanStatus", Box::new(move |i| unsafe { (api.get_boolean_status)(i.c, 3, &mut 0) })),
+        ("fmi2GetStringStatus", Box::new(move |i| unsafe { (api.get_string_status)(i.c, 1, &mut std::ptr::null()) })),
+        ("fmi2EnterEventMode", Box::new(|i| i.enter_event_mode())),
+        ("fmi2NewDiscreteStates", Box::new(|i| i.new_discrete_states().0)),
+        ("fmi2EnterContinuousTimeMode", Box::new(|i| i.enter_continuous_time_mode())),
+        ("fmi2CompletedIntegratorStep", Box::new(|i| i.completed_integrator_step().0)),
+        ("fmi2SetTime", Box::new(|i| i.set_time(0.5))),
+        (
+            "fmi2SetContinuousStates",
+            Box::new(|i| {
+                let mut x = vec![0.0; nx];
+                ok("getContinuousStates (keeper)", keeper.get_continuous_states(&mut x), &keeper);
+                i.set_continuous_states(&x)
+            }),
+        ),
+        ("fmi2GetDerivatives", Box::new(|i| i.get_derivatives(&mut [0.0; 17]))),
+        ("fmi2GetEventIndicators", Box::new(|i| i.get_event_indicators(&mut [0.0; 3]))),
+        ("fmi2GetContinuousStates", Box::new(|i| i.get_continuous_states(&mut [0.0; 17]))),
+        ("fmi2GetNominalsOfContinuousStates", Box::new(|i| i.get_nominals_of_continuous_states(&mut [0.0; 17]))),
+    ];
+    assert_eq!(
+        calls.len(),
+        40,
+        "the 44 functions but fmi2GetTypesPlatform, fmi2GetVersion, fmi2Instantiate, fmi2FreeInstance"
+    );
+    let (mut cells, mut refused) = (0, 0);
+    for (function, call) in &calls {
+        for (letter, state) in ME_STATES {
+            let inst = reach(&p, &format!("{function}-{letter}"), letter);
+            let st = call(&inst);
+            let log = inst.take_log();
+            assert!(log.iter().all(|r| r.status != fmu_host::raw::FATAL), "{function} in {state}: {log:#?}");
+            let allowed = me_allowed(function).is_some_and(|a| a.contains(letter));
+            if allowed {
+                assert_eq!(st, OK, "{function} in {state}: {}: {log:#?}", status_name(st));
+            } else {
+                refused += 1;
+                assert_eq!(st, fmu_host::raw::ERROR, "{function} in {state}: {}: {log:#?}", status_name(st));
+                let why = if me_allowed(function).is_none() {
+                    format!(
+                        "{function}: a function of fmi2CoSimulation only; this instance of AuvCmgPlant was instantiated as fmi2ModelExchange"
+                    )
+                } else {
+                    format!("{function}: not allowed in state {state}")
+                };
+                assert!(
+                    log.iter().any(|r| r.status == fmu_host::raw::ERROR && r.text().contains(&why)),
+                    "{function} in {state}: no record {why:?}: {log:#?}"
+                );
+            }
+            cells += 1;
+            ok(&format!("fmi2Reset after {function} in {state}"), inst.reset(), &inst);
+            inst.initialize_me(None);
+            assert_eq!(derivatives(&inst), reference, "{function} in {state}: not recovered");
+        }
+    }
+    drop(calls);
+    assert_eq!(keeper.free_fmu_state(Some(&mut saved)), OK);
+    eprintln!("Model Exchange matrix: {cells} cells ({refused} refused), each recovered by fmi2Reset to the bit");
+}
+
+/// FMU states in Model Exchange: saved in Continuous-Time Mode in the middle of an
+/// integration, serialized, restored into another instance, which then integrates on to
+/// the same bits as the instance that was never interrupted.
+#[test]
+fn a_model_exchange_run_restored_from_serialized_bytes_continues_to_the_bit() {
+    let p = Plant::load();
+    let cmd = p.md.vrs("delta_dot_cmd", 4);
+    let euler = |inst: &RawInstance<'_>, x: &mut Vec<f64>, t0: f64, n: usize| {
+        let mut dx = vec![0.0; 17];
+        for k in 0..n {
+            let t = t0 + k as f64 * 1e-3;
+            ok("cmd", inst.set_real(&cmd, &[0.2 * libm::sin(3.0 * t), -0.1, 0.15, 0.05]), inst);
+            ok("der", inst.get_derivatives(&mut dx), inst);
+            for i in 0..17 {
+                x[i] += 1e-3 * dx[i];
+            }
+            ok("t", inst.set_time(t + 1e-3), inst);
+            ok("x", inst.set_continuous_states(x), inst);
+        }
+    };
+    let a = p.me(&[]);
+    let mut xa = vec![0.0; 17];
+    ok("x", a.get_continuous_states(&mut xa), &a);
+    euler(&a, &mut xa, 0.0, 300);
+    let mut s: fmu_runtime::ffi::fmi2FMUstate = std::ptr::null_mut();
+    ok("save", a.get_fmu_state(Some(&mut s)), &a);
+    let mut n = 0;
+    ok("size", a.serialized_fmu_state_size(s, Some(&mut n)), &a);
+    let mut bytes = vec![0u8; n];
+    ok("serialize", a.serialize_fmu_state(s, Some(&mut bytes), n), &a);
+    ok("free", a.free_fmu_state(Some(&mut s)), &a);
+    let mut xb = xa.clone();
+    euler(&a, &mut xa, 0.3, 300);
+
+    let b = p.raw.instantiate_me("restored", false);
+    let mut r: fmu_runtime::ffi::fmi2FMUstate = std::ptr::null_mut();
+    ok("deserialize", b.deserialize_fmu_state(&bytes, Some(&mut r)), &b);
+    ok("restore", b.set_fmu_state(r), &b);
+    ok("free", b.free_fmu_state(Some(&mut r)), &b);
+    let mut x = vec![0.0; 17];
+    ok("x", b.get_continuous_states(&mut x), &b);
+    assert_eq!(x, xb, "the restored state");
+    euler(&b, &mut xb, 0.3, 300);
+    assert_eq!(xa.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), xb.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+    // A Co-Simulation instance refuses the Model Exchange state.
+    let cs = p.raw.instantiate("cs", false);
+    let mut r: fmu_runtime::ffi::fmi2FMUstate = std::ptr::null_mut();
+    ok("deserialize", cs.deserialize_fmu_state(&bytes, Some(&mut r)), &cs);
+    assert_eq!(cs.set_fmu_state(r), fmu_host::raw::ERROR);
+    assert!(cs.take_log().iter().any(|l| l.text().contains("by an instance of fmi2ModelExchange")));
+}
