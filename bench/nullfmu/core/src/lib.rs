@@ -25,8 +25,9 @@ pub const PLANT_XML: &str = include_str!("../../../../modelDescription/AuvCmgPla
 /// The checked-in model description of the controller.
 pub const CONTROLLER_XML: &str = include_str!("../../../../modelDescription/FtcesoSmcController.xml");
 
-/// Number of states of `AuvCmgPlant` (checked against the model crate by `fmu-bench`'s tests).
-pub const PLANT_STATES: usize = 17;
+/// Number of model states of `AuvCmgPlant`: 17 continuous, 3 latched signs (checked against the
+/// model crate by `fmu-bench`'s tests).
+pub const PLANT_STATES: usize = 20;
 /// Number of states of `FtcesoSmcController` (checked likewise).
 pub const CONTROLLER_STATES: usize = 14;
 
