@@ -1067,12 +1067,6 @@ fn instantiate_refuses_bad_arguments_with_a_reason() {
         ("NULL instanceName", InstantiateArgs { name: None, ..good }, "?", "instanceName"),
         ("empty instanceName", InstantiateArgs { name: Some(c""), ..good }, "?", "instanceName"),
         ("instanceName not UTF-8", InstantiateArgs { name: Some(not_utf8), ..good }, "?", "instanceName"),
-        (
-            "fmuType ModelExchange",
-            InstantiateArgs { fmu_type: raw::MODEL_EXCHANGE, ..good },
-            "inst-args",
-            "ModelExchange",
-        ),
         ("fmuType 42", InstantiateArgs { fmu_type: 42, ..good }, "inst-args", "fmuType"),
     ];
     for (what, args, shown_name, mentions) in cases {
@@ -1087,6 +1081,14 @@ fn instantiate_refuses_bad_arguments_with_a_reason() {
         assert!(reason.text().contains("fmi2Instantiate"), "{what}: {reason:?}");
         assert!(reason.text().contains(mentions), "{what}: the reason does not mention {mentions}: {reason:?}");
     }
+
+    // fmuType ModelExchange: the plant has that interface too (a Co-Simulation-only FMU
+    // refuses it: the misuse table's row inst-type-me, on the controller).
+    let c = fmu.instantiate_with(&InstantiateArgs { fmu_type: raw::MODEL_EXCHANGE, ..good });
+    assert!(!c.is_null(), "fmuType ModelExchange: {:#?}", sink.take());
+    // SAFETY: `c` is a live component and is not used after the free.
+    unsafe { (fmu.api.free_instance)(c) };
+    assert!(sink.take().iter().all(|r| r.status == OK));
 
     // No callbacks at all: nothing to log through, but no crash either.
     let (created, log) = try_instantiate(fmu, &sink, &InstantiateArgs { null_callbacks: true, ..good });

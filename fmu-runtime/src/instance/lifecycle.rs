@@ -115,7 +115,7 @@ impl<M: Model> Instance<M> {
             return Ok(());
         }
         let msg = match f.interface() {
-            Some(i) if other_interface => format!(
+            Some(i) if other_interface && self.mode != Mode::Fatal => format!(
                 "a function of {} only; this instance of {} was instantiated as {}",
                 i.name(),
                 M::INFO.model_identifier,
