@@ -196,7 +196,8 @@ fn model_exchange_functions_follow_the_table_in_every_state() {
             if !allowed {
                 let msg = last(&log, Status::Error);
                 assert!(msg.starts_with(f.name()), "{msg}");
-                if right_interface {
+                // In Fatal the state is the reason, whatever the function.
+                if right_interface || mode == Mode::Fatal {
                     assert!(msg.contains(mode.name()), "{msg}");
                 } else {
                     assert!(msg.contains("was instantiated as"), "{msg}");
