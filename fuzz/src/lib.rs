@@ -48,6 +48,8 @@ pub struct Api {
     /// The value reference of the longest internal step (`h_max`, `h_int`), to keep the
     /// cost of one `fmi2DoStep` bounded.
     pub step_limit_vr: u32,
+    /// The model declares Model Exchange: `fmuType = fmi2ModelExchange` is then valid.
+    pub model_exchange: bool,
     /// The FMU's functions: the runtime's one function table, from the model crate's
     /// `fmi2_exports::FUNCTIONS` (reached through `Deref`: `(api.do_step)(..)`).
     pub functions: Functions,
@@ -71,6 +73,7 @@ macro_rules! api {
             guid: $crate::fmu_runtime::xml::guid::<$model>(),
             vars,
             step_limit_vr: $crate::fmu_runtime::vars::index_of(vars, $limit) as u32,
+            model_exchange: <$model>::INFO.model_exchange.is_some(),
             functions: $krate::fmi2_exports::FUNCTIONS,
         }
     }};
@@ -649,10 +652,11 @@ impl Session<'_, '_> {
             2 => Some(c"not a uri %s"),
             _ => Some(c"\xff\xfe"),
         };
+        let me = self.api.model_exchange;
         let (ty, ty_ok) = match flags >> 6 {
             0 | 1 => (1, true),
-            2 => (0, false),
-            _ => (u32::from(more), more == 1),
+            2 => (0, me),
+            _ => (u32::from(more), more == 1 || (more == 0 && me)),
         };
         let functions = match more % 8 {
             0 => None,
@@ -676,6 +680,12 @@ impl Session<'_, '_> {
         };
         ensure!(c.is_null() != valid, "fmi2Instantiate: valid arguments = {valid}, component = {c:p}");
         if c.is_null() {
+            self.tokens_used[token] = false;
+        } else if ty == 0 {
+            // A Model Exchange instance: its call sequences are checked by the Model Exchange
+            // tests (tests/tests/model_exchange.rs); the sessions here drive Co-Simulation.
+            // SAFETY: `c` was just returned by fmi2Instantiate and is not used afterwards.
+            unsafe { (self.api.free_instance)(c) };
             self.tokens_used[token] = false;
         } else {
             self.insts.push(Live { c, token });
