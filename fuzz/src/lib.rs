@@ -50,6 +50,8 @@ pub struct Api {
     pub step_limit_vr: u32,
     /// The model declares Model Exchange: `fmuType = fmi2ModelExchange` is then valid.
     pub model_exchange: bool,
+    /// `providesDirectionalDerivative`: `fmi2GetDirectionalDerivative` may then succeed.
+    pub directional: bool,
     /// The FMU's functions: the runtime's one function table, from the model crate's
     /// `fmi2_exports::FUNCTIONS` (reached through `Deref`: `(api.do_step)(..)`).
     pub functions: Functions,
@@ -74,6 +76,7 @@ macro_rules! api {
             vars,
             step_limit_vr: $crate::fmu_runtime::vars::index_of(vars, $limit) as u32,
             model_exchange: <$model>::INFO.model_exchange.is_some(),
+            directional: <$model>::INFO.provides_directional_derivative,
             functions: $krate::fmi2_exports::FUNCTIONS,
         }
     }};
@@ -590,14 +593,22 @@ impl Session<'_, '_> {
                 let (orders, vals) = (vec![1i32; n], vec![1.0f64; n]);
                 let mut out = vec![0.0f64; n];
                 let (pv, po, px, pout) = (self.ptr(&vrs), self.ptr(&orders), self.ptr(&vals), self.ptr_mut(&mut out));
+                let which = self.r.u8() % 3;
                 let st = unsafe {
-                    match self.r.u8() % 3 {
+                    match which {
                         0 => (api.get_directional_derivative)(c, pv, n, pv, n, px, pout),
                         1 => (api.set_real_input_derivatives)(c, pv, n, po, px),
                         _ => (api.get_real_output_derivatives)(c, pv, n, po, pout),
                     }
                 };
-                ensure!(status(st, "unsupported function") == ERROR, "an unsupported function returned {st}");
+                if which == 0 && api.directional {
+                    // Provided: refused (fmi2Error) or answered with finite values.
+                    let st = status(st, "fmi2GetDirectionalDerivative");
+                    ensure!(st == ERROR || st == OK, "fmi2GetDirectionalDerivative returned {st}");
+                    ensure!(st != OK || out.iter().all(|v| v.is_finite()), "a non-finite directional derivative");
+                } else {
+                    ensure!(status(st, "unsupported function") == ERROR, "an unsupported function returned {st}");
+                }
             }
             23 => {
                 // SAFETY: both return static strings.
