@@ -984,8 +984,17 @@ fn try_deserialize(api: &Api, d: &Deserializer, bytes: &[u8]) {
                 "accepted bytes that are not canonical: serialize(deserialize(b)) differs from b at offset {at} of {size}"
             ));
         }
+        // A state saved in Event or Continuous-Time Mode (mode byte 4 or 5, after the magic,
+        // version, GUID and model identifier) belongs to a Model Exchange instance: this
+        // Co-Simulation instance must refuse it.
+        let st = status((api.set_fmu_state)(c, s), "fmi2SetFMUstate");
+        if matches!(bytes.get(20 + api.guid.len() + api.model_identifier.len()), Some(4 | 5)) {
+            ensure!(st == ERROR, "a Co-Simulation instance took a Model Exchange state: {st}");
+            ensure!((api.free_fmu_state)(c, &mut s) == OK && s.is_null(), "fmi2FreeFMUstate");
+            return;
+        }
         // Restore, read every Real variable, and step.
-        ensure!(status((api.set_fmu_state)(c, s), "fmi2SetFMUstate") == OK, "fmi2SetFMUstate of a deserialized state");
+        ensure!(st == OK, "fmi2SetFMUstate of a deserialized state");
         let reals: Vec<u32> = api.vars.iter().filter(|v| v.ty == VarType::Real).map(|v| v.vr).collect();
         let mut out = vec![0.0; reals.len()];
         let st = status((api.get_real)(c, reals.as_ptr(), reals.len(), out.as_mut_ptr()), "fmi2GetReal");
