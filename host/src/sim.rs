@@ -324,6 +324,16 @@ pub fn read_csv(path: &std::path::Path) -> Result<Recording, String> {
     Ok(Recording { columns: header[1..].to_vec(), times, rows })
 }
 
+/// The number of steps (of the `fmi`-crate masters) of `h` in `[0, stop]` (which must be a whole number, to 1e-9).
+pub fn steps(stop: f64, h: f64) -> Result<usize, String> {
+    let n = stop / h;
+    let r = n.round();
+    if !(h > 0.0 && r >= 1.0 && (n - r).abs() <= 1e-9 * r) {
+        return Err(format!("{stop} s is not a whole number of {h} s steps"));
+    }
+    Ok(r as usize)
+}
+
 #[cfg(test)]
 mod tests {
     use super::fmt_g17;

@@ -66,7 +66,7 @@ fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<f64>, Vec<Vec<f64>>) {
 #[allow(clippy::too_many_arguments)]
 fn run(plant: &Fmu, ctrl: &Fmu, c: &Case, scheme: Scheme, stop: f64, h: f64, every: usize, suffix: &str) -> Recording {
     let columns = master::default_columns();
-    let steps = master::steps(stop, h).unwrap();
+    let steps = fmu_host::sim::steps(stop, h).unwrap();
     let r = Run { case: c, scheme, grid: TimeGrid::Float, h, steps, every, columns: &columns, instance_suffix: suffix };
     master::run(plant, ctrl, &r).unwrap_or_else(|e| panic!("{} {scheme:?}: {e}", c.name))
 }

@@ -121,7 +121,7 @@ fn me_options(stop: f64, substeps: usize, every: usize, columns: Vec<String>, su
     master::Options {
         h: H,
         substeps,
-        steps: master::steps(stop, H).unwrap(),
+        steps: fmu_host::sim::steps(stop, H).unwrap(),
         every,
         plant_params: Vec::new(),
         controller_params: Vec::new(),
@@ -166,7 +166,7 @@ fn open_loop_model_exchange_rk4_agrees_with_co_simulation() {
     let fmu = Fmu::plant();
     let side = Side::plant();
     let cols = master::open_loop_columns();
-    let steps = master::steps(OPEN_STOP, H).unwrap();
+    let steps = fmu_host::sim::steps(OPEN_STOP, H).unwrap();
     let profile = master::gimbal_profile;
     let me = |m: usize| {
         let r = master::run(
@@ -200,7 +200,7 @@ fn open_loop_model_exchange_rk4_agrees_with_co_simulation() {
 /// A Co-Simulation closed-loop run (`fmu_host::closed_loop`), as rows of the named columns.
 fn cs_closed_loop(plant: &Side, ctrl: &Side, h_max: f64, columns: &[String]) -> (Vec<f64>, Vec<Vec<f64>>) {
     let spec = LoopSpec {
-        steps: master::steps(CASE1_STOP, H).unwrap(),
+        steps: fmu_host::sim::steps(CASE1_STOP, H).unwrap(),
         h: H,
         plant_params: vec![(plant.md.vr("h_max"), h_max)],
         controller_params: Vec::new(),
@@ -237,7 +237,7 @@ fn case1_closed_loop_through_model_exchange_agrees_with_co_simulation_and_the_re
     let (plant_fmu, ctrl_fmu) = (Fmu::plant(), Fmu::from_path(&paths::controller_fmu()));
     let (plant, ctrl) = (Side::plant(), Side::controller());
     let cols = master::closed_loop_columns();
-    let steps = master::steps(CASE1_STOP, H).unwrap();
+    let steps = fmu_host::sim::steps(CASE1_STOP, H).unwrap();
     let t0 = std::time::Instant::now();
     let me = |m: usize| {
         master::run(

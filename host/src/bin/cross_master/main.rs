@@ -76,7 +76,7 @@ fn main_inner() -> Result<(), String> {
     let text = std::fs::read_to_string(&case_path).map_err(|e| format!("read {}: {e}", case_path.display()))?;
     let case = master::parse_case(&text)?;
     let h = h.unwrap_or(case.step_size);
-    let steps = master::steps(stop.unwrap_or(case.stop_time), h)?;
+    let steps = fmu_host::sim::steps(stop.unwrap_or(case.stop_time), h)?;
     let columns = columns.unwrap_or_else(master::default_columns);
     let plant = Fmu::from_path(&plant.unwrap_or_else(|| paths::require_fmu("AuvCmgPlant")));
     let controller = Fmu::from_path(&controller.unwrap_or_else(|| paths::require_fmu("FtcesoSmcController")));

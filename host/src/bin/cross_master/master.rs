@@ -481,13 +481,3 @@ pub fn run(plant: &Fmu, controller: &Fmu, run: &Run<'_>) -> Result<Recording, St
     ok("controller fmi2Terminate", Common::terminate(&mut c.inst))?;
     Ok(rec)
 }
-
-/// The number of steps of `h` in `[0, stop]` (which must be a whole number, to 1e-9).
-pub fn steps(stop: f64, h: f64) -> Result<usize, String> {
-    let n = stop / h;
-    let r = n.round();
-    if !(h > 0.0 && r >= 1.0 && (n - r).abs() <= 1e-9 * r) {
-        return Err(format!("{stop} s is not a whole number of {h} s steps"));
-    }
-    Ok(r as usize)
-}

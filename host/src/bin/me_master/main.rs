@@ -87,7 +87,7 @@ fn main_inner() -> Result<(), String> {
     let opts = master::Options {
         h,
         substeps,
-        steps: master::steps(stop, h)?,
+        steps: fmu_host::sim::steps(stop, h)?,
         every,
         plant_params: case.plant.clone(),
         controller_params: if open_loop { Vec::new() } else { case.controller.clone() },
