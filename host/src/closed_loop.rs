@@ -87,10 +87,67 @@ impl LoopResult {
     }
 }
 
-/// `Ok` for fmi2OK, else the call (`what`, formatted only then), the status and the log.
+/// A failed call of a closed loop: the `fmi2` function, its status and a message with the
+/// call's context and the FMU's log (what `Display` shows). `?` turns it into that message.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CallError {
+    /// The `fmi2` function that failed, as the standard names it (`fmi2DoStep`).
+    pub function: &'static str,
+    pub status: u32,
+    pub message: String,
+}
+
+impl std::fmt::Display for CallError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl From<CallError> for String {
+    fn from(e: CallError) -> String {
+        e.message
+    }
+}
+
+/// Which statuses a closed loop goes on after.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Accept {
+    /// fmi2OK only (the tests and benches: a warning is a finding).
+    Ok,
+    /// fmi2OK and fmi2Warning, as FMPy's master does (it raises above fmi2Warning).
+    OkOrWarning,
+}
+
+impl Accept {
+    /// Whether the loop goes on after `st`.
+    #[inline]
+    pub fn passes(self, st: u32) -> bool {
+        st == OK || (self == Accept::OkOrWarning && st == crate::raw::WARNING)
+    }
+}
+
+/// `Ok` when `accept` passes the status, else the call (`function`, with the context
+/// `what`, formatted only then), the status and the log.
 #[inline]
-fn ok(st: u32, what: impl FnOnce() -> String, inst: &RawInstance<'_>) -> Result<(), String> {
-    if st == OK { Ok(()) } else { Err(format!("{} returned {}; log: {:#?}", what(), status_name(st), inst.take_log())) }
+pub(crate) fn check(
+    st: u32,
+    accept: Accept,
+    function: &'static str,
+    what: impl FnOnce() -> String,
+    inst: &RawInstance<'_>,
+) -> Result<(), CallError> {
+    if accept.passes(st) {
+        Ok(())
+    } else {
+        let message = format!("{} returned {}; log: {:#?}", what(), status_name(st), inst.take_log());
+        Err(CallError { function, status: st, message })
+    }
+}
+
+/// [`check`] for fmi2OK only, the message as a `String`.
+#[inline]
+fn ok(st: u32, function: &'static str, what: impl FnOnce() -> String, inst: &RawInstance<'_>) -> Result<(), String> {
+    check(st, Accept::Ok, function, what, inst).map_err(String::from)
 }
 
 /// Where a [`run_with`] hook is called.
@@ -139,13 +196,14 @@ pub fn set_by_name(side: &Side, inst: &RawInstance<'_>, name: &str, value: f64) 
         Type::Boolean => inst.set_boolean(&[var.vr], &[i32::from(value != 0.0)]),
         other => return Err(format!("{name} is a {other:?}, not a Real or Boolean")),
     };
-    ok(st, || format!("fmi2Set{:?}({name} = {value})", var.ty), inst)
+    let function = if var.ty == Type::Real { "fmi2SetReal" } else { "fmi2SetBoolean" };
+    ok(st, function, || format!("{function}({name} = {value})"), inst)
 }
 
 fn get_by_name(side: &Side, inst: &RawInstance<'_>, names: &[String]) -> Result<Vec<f64>, String> {
     let vrs: Vec<u32> = names.iter().map(|n| side.md.vr(n)).collect();
     let (st, v) = inst.get_real(&vrs);
-    ok(st, || "fmi2GetReal".into(), inst)?;
+    ok(st, "fmi2GetReal", || "fmi2GetReal".into(), inst)?;
     Ok(v)
 }
 
@@ -156,6 +214,8 @@ pub struct ClosedLoop<'a> {
     pub controller: RawInstance<'a>,
     pub plant_side: &'a Side,
     pub controller_side: &'a Side,
+    /// The statuses the loop goes on after (fmi2OK only unless changed).
+    pub accept: Accept,
     p_out: [u32; 14],
     c_in: [u32; 14],
     c_out: [u32; 4],
@@ -178,6 +238,7 @@ impl<'a> ClosedLoop<'a> {
             controller: inst(controller, "controller"),
             plant_side: plant,
             controller_side: controller,
+            accept: Accept::Ok,
             p_out: PLANT_TO_CTRL.map(|n| plant.md.vr(n)),
             c_in: PLANT_TO_CTRL.map(|n| controller.md.vr(n)),
             c_out: CTRL_TO_PLANT.map(|n| controller.md.vr(n)),
@@ -195,64 +256,100 @@ impl<'a> ClosedLoop<'a> {
         cl
     }
 
+    /// [`check`] with this loop's [`Accept`].
+    #[inline]
+    fn check(
+        &self,
+        st: u32,
+        function: &'static str,
+        what: impl FnOnce() -> String,
+        inst: &RawInstance<'_>,
+    ) -> Result<(), CallError> {
+        check(st, self.accept, function, what, inst)
+    }
+
     /// `fmi2SetupExperiment` (start 0, `stop`) of both, then the parameters `(vr, value)`.
     pub fn setup(
         &self,
         stop: f64,
         plant_params: &[(u32, f64)],
         controller_params: &[(u32, f64)],
-    ) -> Result<(), String> {
+    ) -> Result<(), CallError> {
         for (inst, params, what) in
             [(&self.plant, plant_params, "plant"), (&self.controller, controller_params, "controller")]
         {
-            ok(inst.setup(None, 0.0, Some(stop)), || format!("{what} fmi2SetupExperiment"), inst)?;
+            self.check(
+                inst.setup(None, 0.0, Some(stop)),
+                "fmi2SetupExperiment",
+                || format!("{what} fmi2SetupExperiment"),
+                inst,
+            )?;
             for &(vr, v) in params {
-                ok(inst.set_real(&[vr], &[v]), || format!("{what} fmi2SetReal(vr {vr} = {v})"), inst)?;
+                self.check(
+                    inst.set_real(&[vr], &[v]),
+                    "fmi2SetReal",
+                    || format!("{what} fmi2SetReal(vr {vr} = {v})"),
+                    inst,
+                )?;
             }
         }
         Ok(())
     }
 
-    /// Enters Initialization Mode, exchanges, exits it and exchanges again.
-    pub fn initialize(&mut self) -> Result<(), String> {
+    /// Enters Initialization Mode (both), then [`ClosedLoop::finish_initialization`].
+    pub fn initialize(&mut self) -> Result<(), CallError> {
         for (inst, what) in [(&self.plant, "plant"), (&self.controller, "controller")] {
-            ok(inst.enter_init(), || format!("{what} fmi2EnterInitializationMode"), inst)?;
+            self.check(
+                inst.enter_init(),
+                "fmi2EnterInitializationMode",
+                || format!("{what} fmi2EnterInitializationMode"),
+                inst,
+            )?;
         }
+        self.finish_initialization()
+    }
+
+    /// With both in Initialization Mode: exchanges, exits it (plant, then controller) and
+    /// exchanges again.
+    pub fn finish_initialization(&mut self) -> Result<(), CallError> {
         self.exchange_at(When::InInitialization)?;
-        ok(self.plant.exit_init(), || "plant fmi2ExitInitializationMode".into(), &self.plant)?;
-        ok(self.controller.exit_init(), || "controller fmi2ExitInitializationMode".into(), &self.controller)?;
+        let exit = "fmi2ExitInitializationMode";
+        self.check(self.plant.exit_init(), exit, || format!("plant {exit}"), &self.plant)?;
+        self.check(self.controller.exit_init(), exit, || format!("controller {exit}"), &self.controller)?;
         self.exchange_at(When::AfterInitialization)
     }
 
     /// The value exchange: 36 values through 4 calls.
     #[inline]
-    pub fn exchange(&mut self) -> Result<(), String> {
+    pub fn exchange(&mut self) -> Result<(), CallError> {
         self.exchange_at(When::Asked)
     }
 
     /// The exchange; `when` names it in an error.
     #[inline]
-    fn exchange_at(&mut self, when: When) -> Result<(), String> {
+    fn exchange_at(&mut self, when: When) -> Result<(), CallError> {
         let at = || match when {
             When::InInitialization => "in Initialization Mode".to_string(),
             When::AfterInitialization => "after initialization".to_string(),
             When::AfterStep(t) => format!("after the step from {t}"),
             When::Asked => "(ClosedLoop::exchange)".to_string(),
         };
-        let (p, c) = (&self.plant, &self.controller);
-        ok(p.get_real_into(&self.p_out, &mut self.meas), || format!("plant fmi2GetReal {}", at()), p)?;
-        ok(c.set_real(&self.c_in, &self.meas), || format!("controller fmi2SetReal {}", at()), c)?;
-        ok(c.get_real_into(&self.c_out, &mut self.cmd), || format!("controller fmi2GetReal {}", at()), c)?;
-        ok(p.set_real(&self.p_in, &self.cmd), || format!("plant fmi2SetReal {}", at()), p)
+        let (p, c, acc) = (&self.plant, &self.controller, self.accept);
+        let (get, set) = ("fmi2GetReal", "fmi2SetReal");
+        check(p.get_real_into(&self.p_out, &mut self.meas), acc, get, || format!("plant {get} {}", at()), p)?;
+        check(c.set_real(&self.c_in, &self.meas), acc, set, || format!("controller {set} {}", at()), c)?;
+        check(c.get_real_into(&self.c_out, &mut self.cmd), acc, get, || format!("controller {get} {}", at()), c)?;
+        check(p.set_real(&self.p_in, &self.cmd), acc, set, || format!("plant {set} {}", at()), p)
     }
 
     /// Communication step `i` (from `t_i = i h` to `t_i + h`): step both, plant first, then
     /// exchange.
     #[inline]
-    pub fn step(&mut self, i: usize, h: f64) -> Result<(), String> {
+    pub fn step(&mut self, i: usize, h: f64) -> Result<(), CallError> {
         let t = time_at(0.0, h, i);
-        ok(self.plant.do_step(t, h), || format!("plant fmi2DoStep({t})"), &self.plant)?;
-        ok(self.controller.do_step(t, h), || format!("controller fmi2DoStep({t})"), &self.controller)?;
+        let f = "fmi2DoStep";
+        self.check(self.plant.do_step(t, h), f, || format!("plant {f}({t})"), &self.plant)?;
+        self.check(self.controller.do_step(t, h), f, || format!("controller {f}({t})"), &self.controller)?;
         self.exchange_at(When::AfterStep(t))
     }
 
@@ -270,9 +367,10 @@ impl<'a> ClosedLoop<'a> {
     }
 
     /// `fmi2Terminate` and `fmi2FreeInstance` of both.
-    pub fn terminate(self) -> Result<(), String> {
-        ok(self.plant.terminate(), || "plant fmi2Terminate".into(), &self.plant)?;
-        ok(self.controller.terminate(), || "controller fmi2Terminate".into(), &self.controller)?;
+    pub fn terminate(self) -> Result<(), CallError> {
+        let f = "fmi2Terminate";
+        self.check(self.plant.terminate(), f, || format!("plant {f}"), &self.plant)?;
+        self.check(self.controller.terminate(), f, || format!("controller {f}"), &self.controller)?;
         self.plant.free();
         self.controller.free();
         Ok(())
@@ -320,11 +418,11 @@ pub fn run_with(
     let record = |t: f64, cl: &ClosedLoop<'_>, result: &mut LoopResult| -> Result<(), String> {
         let (p, c) = (&cl.plant, &cl.controller);
         let (s1, a) = p.get_real(&p_rec);
-        ok(s1, || "plant fmi2GetReal (record)".into(), p)?;
+        ok(s1, "fmi2GetReal", || "plant fmi2GetReal (record)".into(), p)?;
         let (s2, b) = c.get_real(&c_rec);
-        ok(s2, || "controller fmi2GetReal (record)".into(), c)?;
+        ok(s2, "fmi2GetReal", || "controller fmi2GetReal (record)".into(), c)?;
         let (s3, bools) = c.get_boolean(&c_brec);
-        ok(s3, || "controller fmi2GetBoolean (record)".into(), c)?;
+        ok(s3, "fmi2GetBoolean", || "controller fmi2GetBoolean (record)".into(), c)?;
         let mut row: Vec<u64> = a.iter().chain(&b).map(|x| x.to_bits()).collect();
         row.extend(bools.iter().map(|&x| u64::from(x != 0)));
         result.times.push(t.to_bits());

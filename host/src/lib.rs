@@ -15,6 +15,8 @@
 //!   the master of `python/auvcmg/loop.py`, timed by the benches) and [`closed_loop::run_with`]
 //!   with parameters, hooks and recording, for the memory, concurrency, platform and fault
 //!   checks;
+//! - [`campaign`]: the compiled campaign master, one run of `auvcmg.campaign` call for
+//!   call as its FMPy master (the `campaign-master` binary);
 //! - [`native`]: the same model code called directly (`physics::advance`, `law::advance`,
 //!   `law::outputs`), without FMI, and the same closed loop ([`native::ClosedLoop`]; a run
 //!   of given parameters sample by sample, [`native::run_recorded`]);
@@ -36,7 +38,8 @@
 //! `unsafe` is in [`table`], [`raw`] and [`recording`] only: everything else calls the FMUs
 //! through [`raw::RawInstance`]'s safe methods.
 //!
-//! Binaries: `closed_loop_c_abi` (the C-ABI loop under valgrind, `scripts/valgrind.sh`),
+//! Binaries: `campaign-master` (one campaign run: a request on stdin, the records on
+//! stdout, [`campaign`]), `closed_loop_c_abi` (the C-ABI loop under valgrind, `scripts/valgrind.sh`),
 //! `cross_master` (an independent master on the `fmi` crate, `scripts/cross_check.py`),
 //! `me_master` (the plant through Model Exchange with the master's own RK4, on the `fmi`
 //! crate; open loop or the Case 1 loop), `linearize` (docs/LINEARIZATION.md),
@@ -45,6 +48,7 @@
 //! and docs/GAINS.md: closed-loop runs, metrics, momentum budget, workspace, J0 and
 //! chattering scans).
 
+pub mod campaign;
 pub mod closed_loop;
 pub mod fmu_state;
 pub mod linearize;

@@ -101,7 +101,19 @@ impl RawFmu {
             .map_err(|e| format!("temporary directory for {}: {e}", fmu.display()))?;
         let dir = unzipped.path().to_path_buf();
         zip.extract(&dir).map_err(|e| format!("unzip {}: {e}", fmu.display()))?;
-        let md = ModelDescription::read(&dir);
+        let (mut raw, md) = Self::load_unzipped(&dir)?;
+        raw._unzipped = Some(unzipped);
+        Ok((raw, md))
+    }
+
+    /// An FMU unzipped by someone else (FMPy's `extract`, a master's cache) in `dir`: its
+    /// model description read and this platform's library loaded; the folder is left as
+    /// it is, and must outlive the returned value.
+    pub fn load_unzipped(dir: &Path) -> Result<(RawFmu, ModelDescription), String> {
+        if !dir.join("modelDescription.xml").is_file() {
+            return Err(format!("{}: no modelDescription.xml (not an unzipped FMU)", dir.display()));
+        }
+        let md = ModelDescription::read(dir);
         let model_identifier = md.model_identifier.clone();
         let (plat, ext) = platform();
         let library_path = dir.join("binaries").join(plat).join(format!("{model_identifier}.{ext}"));
@@ -119,9 +131,9 @@ impl RawFmu {
             model_identifier,
             resource_uri,
             library_path,
-            dir,
+            dir: dir.to_path_buf(),
             _library: Some(library),
-            _unzipped: Some(unzipped),
+            _unzipped: None,
         };
         Ok((raw, md))
     }

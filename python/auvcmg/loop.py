@@ -131,6 +131,19 @@ def extracted(blob: FmuBlob) -> Extracted:
     return ex
 
 
+def start_lists(ex: Extracted, values):
+    """Start values by type, in the order given: `(reals, bools, ints)`, each a list of
+    `(value reference, value)`; a KeyError names the unknown variables. One rule for both
+    masters (`Instance.set_start`, `auvcmg.compiled`)."""
+    unknown = [k for k in values if k not in ex.vars]
+    if unknown:
+        raise KeyError(f"{ex.md.modelName}: no variables {unknown}")
+    reals = [(ex.vr[k], float(v)) for k, v in values.items() if ex.vars[k].type == "Real"]
+    bools = [(ex.vr[k], bool(v)) for k, v in values.items() if ex.vars[k].type == "Boolean"]
+    ints = [(ex.vr[k], int(v)) for k, v in values.items() if ex.vars[k].type == "Integer"]
+    return reals, bools, ints
+
+
 class Instance:
     """One FMU2Slave of an extracted FMU."""
 
@@ -147,13 +160,7 @@ class Instance:
         self.instantiated = False
 
     def set_start(self, values):
-        ex = self.ex
-        unknown = [k for k in values if k not in ex.vars]
-        if unknown:
-            raise KeyError(f"{ex.md.modelName}: no variables {unknown}")
-        reals = [(ex.vr[k], float(v)) for k, v in values.items() if ex.vars[k].type == "Real"]
-        bools = [(ex.vr[k], bool(v)) for k, v in values.items() if ex.vars[k].type == "Boolean"]
-        ints = [(ex.vr[k], int(v)) for k, v in values.items() if ex.vars[k].type == "Integer"]
+        reals, bools, ints = start_lists(self.ex, values)
         if reals:
             self.fmu.setReal([r for r, _ in reals], [v for _, v in reals])
         if bools:
@@ -184,6 +191,11 @@ def _names(pe: Extracted, ce: Extracted):
             + ["ctrl." + n for n in ce.bool_outputs])
 
 
+def steps_of(stop, step):
+    """The number of communication steps of a run from t0 = 0 to `stop` (both masters)."""
+    return int(round((stop - 0.0) / step))
+
+
 def _gauss_seidel(plant: Instance, ctrl: Instance, plant_params, ctrl_params, stop, step, record_every,
                   rows, fine_rows=None, progress=None, at=None):
     """The master. Appends the recorded rows to `rows` (and, when `fine_rows` is a list, time +
@@ -191,7 +203,7 @@ def _gauss_seidel(plant: Instance, ctrl: Instance, plant_params, ctrl_params, st
     error report of `simulate`). Raises what fmpy raises."""
     pe, ce = plant.ex, ctrl.ex
     t0 = 0.0
-    n_steps = int(round((stop - t0) / step))
+    n_steps = steps_of(stop, step)
     for s, params in ((plant, plant_params), (ctrl, ctrl_params)):
         s.fmu.instantiate()
         s.instantiated = True
@@ -247,6 +259,11 @@ def _gauss_seidel(plant: Instance, ctrl: Instance, plant_params, ctrl_params, st
             progress(i + 1, n_steps)
 
 
+def table_names(pe: Extracted, ce: Extracted):
+    """The field names of a record (`SimResult.res`) and of the fine record (`SimResult.fine`)."""
+    return _names(pe, ce), ["time"] + ["ctrl." + n for n in FINE]
+
+
 def _table(rows, names):
     return np.array([tuple(r) for r in rows], dtype=[(n, "f8") for n in names])
 
@@ -297,8 +314,9 @@ def simulate(plant_blob: FmuBlob, ctrl_blob: FmuBlob, plant_params: dict, ctrl_p
         for s in (ctrl, plant):
             if s is not None:
                 s.close(terminate=ok)
-    res = _table(rows, _names(pe, ce))
-    fine = _table(fine_rows, ["time"] + ["ctrl." + n for n in FINE])
+    names, fine_names = table_names(pe, ce)
+    res = _table(rows, names)
+    fine = _table(fine_rows, fine_names)
     return SimResult(res, error, t_fail, time.perf_counter() - started, fine)
 
 

@@ -1,7 +1,8 @@
 """The campaign tool (auvcmg.campaign, docs/CAMPAIGN.md): a small campaign through dask's local
 cluster with 2 worker processes; the same seed gives the same table with another worker
-count; resuming skips finished runs; a row equals a direct run of its settings; the
-per-process FMU cache; the sampling's reproducibility and uniform attitudes.
+count and with the compiled master (its failed runs too); resuming skips finished runs; a
+row equals a direct run of its settings; the per-process FMU cache; the sampling's
+reproducibility and uniform attitudes.
 
 Run from the repository root:  python -m pytest tests/python/test_campaign.py -q
 """
@@ -24,7 +25,7 @@ N = 4
 CFG = Config(case=1, stop=3.0, step=0.001, presets=("A", "B"), spread=(0.0, 0.3), j0=(150.0, 400.0),
              dist_amp=(0.5, 2.0), dist_freq=(0.5, 2.0), attitude="uniform", gain_spread=0.1,
              horizons=(1.0, 3.0, 5.0))
-NOT_METRICS = {"wall_s"}  # the only column that may differ between two executions
+NOT_METRICS = {"wall_s", "master"}  # the only columns that may differ between two executions
 
 
 @pytest.fixture(scope="module")
@@ -161,6 +162,46 @@ def test_fmu_error_is_a_row_not_a_crash(fmu_dir):
     row = execute(spec, cfg.to_json(), plant, ctrl)
     assert row["failed"] and row["fail_reason"] == "fmu_error" and "fmi2SetReal" in row["fmu_error"]
     assert row["t_end"] == 0.0 and math.isinf(row["settle_time"])
+
+
+def test_compiled_master_writes_the_fmpy_masters_rows(two_workers, fmu_dir, tmp_path):
+    """--master compiled (host crate's campaign-master through the C ABI): the same table
+    as FMPy's master, every column but `master` and `wall_s` bit for bit; `verify` with
+    either master finds the rows of the other identical."""
+    _, fmpy_rows, _, fmpy_out = two_workers
+    out = tmp_path / "compiled.parquet"
+    stats = run_campaign(CFG, N, SEED, str(out), workers=2, progress=False, fmu_dir=fmu_dir, master="compiled")
+    assert stats["executed"] == N
+    df, _ = read_table(out)
+    assert set(df["master"]) == {"compiled"} and set(fmpy_rows["master"]) == {"fmpy"}
+    assert list(df.columns) == list(fmpy_rows.columns)
+    pd.testing.assert_frame_equal(_comparable(df), _comparable(fmpy_rows), check_exact=True)
+    assert all(r["identical"] for r in verify(str(out), 2, fmu_dir, master="fmpy"))
+    assert all(r["identical"] for r in verify(str(fmpy_out), 2, fmu_dir, master="compiled"))
+
+
+@pytest.mark.parametrize("change, fails_in, at", [
+    ({"a_d[1]": 1e8}, "fmi2DoStep", 0.162),           # the plant refuses a step mid-run
+    ({"a_d[1]": 1e60}, "fmi2GetReal", 0.0),           # a read after initialization is refused
+    ({"h_max": -1.0}, "fmi2SetReal", 0.0),            # a start value below its min
+    ({"no_such_parameter": 1.0}, "KeyError", 0.0),    # a name the FMU does not have
+])
+def test_compiled_master_fails_where_fmpy_fails(fmu_dir, change, fails_in, at):
+    """A run that ends in a failed call: the same error text, failure time, records and fine
+    records from both masters, bit for bit."""
+    from auvcmg import compiled
+    from auvcmg.loop import simulate
+
+    plant, ctrl = load_fmus(fmu_dir)
+    base = load_base(fmu_dir, plant, ctrl)
+    spec = make_spec(Config(stop=0.5), base, 0, 0)
+    p = dict(spec["plant"], **change)
+    a = simulate(plant, ctrl, p, spec["controller"], 0.5, 0.001, 10)
+    b = compiled.simulate(compiled.load_master(), plant, ctrl, p, spec["controller"], 0.5, 0.001, 10)
+    assert fails_in in a.error and a.error == b.error, (a.error, b.error)
+    assert a.t_fail == b.t_fail == at
+    for x, y in ((a.res, b.res), (a.fine, b.fine)):
+        assert x.dtype == y.dtype and x.shape == y.shape and x.tobytes() == y.tobytes()
 
 
 # ---------------------------------------------------------------------------------------

@@ -35,6 +35,9 @@ def _common(p):
     p.add_argument("--checkpoint-every", type=int, default=25, help="rewrite the output every N finished runs")
     p.add_argument("--overwrite", action="store_true", help="start afresh instead of resuming")
     p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--master", choices=("fmpy", "compiled"), default="fmpy",
+                   help="who steps the FMUs: FMPy (default) or the compiled master (host crate's campaign-master, "
+                        "the same rows bit for bit, several times faster)")
 
 
 def main(argv=None):
@@ -89,6 +92,7 @@ def main(argv=None):
     vf.add_argument("files", nargs="+")
     vf.add_argument("--k", type=int, default=2, help="rows per file")
     vf.add_argument("--fmu-dir", default=FMU_DIR)
+    vf.add_argument("--master", choices=("fmpy", "compiled"), default="fmpy")
 
     args = ap.parse_args(argv)
     log = (lambda *a: print(*a, file=sys.stderr))
@@ -123,7 +127,8 @@ def main(argv=None):
         try:
             run_campaign(cfg, n, seed, args.out, scheduler=args.scheduler, workers=args.workers,
                                  progress=not args.no_progress, fmu_dir=args.fmu_dir,
-                                 checkpoint_every=args.checkpoint_every, overwrite=args.overwrite, log=log)
+                                 checkpoint_every=args.checkpoint_every, overwrite=args.overwrite, log=log,
+                                 master=args.master)
         except ResumeMismatch as e:
             log(f"error: {e}")
             return 2
@@ -154,7 +159,7 @@ def main(argv=None):
         bad = 0
         for f in args.files:
             _, info = read_table(f)
-            for r in verify(f, args.k, args.fmu_dir):
+            for r in verify(f, args.k, args.fmu_dir, master=args.master):
                 bad += not r["identical"]
                 print(f"{os.path.basename(f)}: seed {r['seed']} run {r['run']}: "
                       + ("identical" if r["identical"] else f"DIFFERS in {', '.join(r['differing'])}")

@@ -44,11 +44,39 @@ def load_base(fmu_dir: str, plant: FmuBlob, ctrl: FmuBlob) -> Base:
     return Base.load(fmu_dir, start_values(plant), start_values(ctrl))
 
 
-def execute(spec: dict, cfg_json: str, plant: FmuBlob, ctrl: FmuBlob) -> dict:
-    """One run (on a worker): simulate the spec, return its row."""
+MASTERS = ("fmpy", "compiled")
+
+
+def simulate_with(master: Optional[FmuBlob], plant: FmuBlob, ctrl: FmuBlob, plant_params: dict, ctrl_params: dict,
+                  cfg: Config):
+    """One run of `cfg`'s experiment: FMPy's master (`master` None) or the compiled one (the
+    `campaign-master` binary's blob, `auvcmg.compiled`); the same `SimResult` to the bit."""
+    if master is None:
+        return simulate(plant, ctrl, plant_params, ctrl_params, cfg.stop, cfg.step, cfg.record_every)
+    from .. import compiled
+
+    return compiled.simulate(master, plant, ctrl, plant_params, ctrl_params, cfg.stop, cfg.step, cfg.record_every)
+
+
+def execute(spec: dict, cfg_json: str, plant: FmuBlob, ctrl: FmuBlob, master: Optional[FmuBlob] = None) -> dict:
+    """One run (on a worker): simulate the spec with FMPy's master, or with the compiled
+    master when its blob is given; return its row."""
     cfg = Config.from_json(cfg_json)
-    res = simulate(plant, ctrl, spec["plant"], spec["controller"], cfg.stop, cfg.step, cfg.record_every)
-    return row_of(spec, cfg, res.res, res.error, res.t_fail, res.wall_s, res.fine)
+    res = simulate_with(master, plant, ctrl, spec["plant"], spec["controller"], cfg)
+    row = row_of(spec, cfg, res.res, res.error, res.t_fail, res.wall_s, res.fine)
+    row["master"] = MASTERS[master is not None]
+    return row
+
+
+def load_master(name: str, path=None) -> Optional[FmuBlob]:
+    """The blob `execute` takes for master `name` (None for FMPy's)."""
+    if name not in MASTERS:
+        raise ValueError(f"master {name!r}: one of {', '.join(MASTERS)}")
+    if name == "fmpy":
+        return None
+    from .. import compiled
+
+    return compiled.load_master(path)
 
 
 def row_of(spec: dict, cfg: Config, res, error="", t_fail=float("nan"), wall_s=float("nan"), fine=None) -> dict:
@@ -189,10 +217,15 @@ class ResumeMismatch(RuntimeError):
 
 def run_campaign(cfg: Config, n: Optional[int], seed: int, out: str, *, scheduler: Optional[str] = None,
                  workers: Optional[int] = None, progress: bool = True, fmu_dir: str = FMU_DIR,
-                 checkpoint_every: int = 25, overwrite: bool = False, log=None) -> Dict[str, object]:
+                 checkpoint_every: int = 25, overwrite: bool = False, log=None, master: str = "fmpy",
+                 master_path=None) -> Dict[str, object]:
     """Runs the runs 0..n-1 of seed `seed` that `out` does not already hold; returns counts.
-    For a grid configuration (`cfg.kind == "grid"`), n defaults to the grid's size."""
+    For a grid configuration (`cfg.kind == "grid"`), n defaults to the grid's size.
+    `master`: "fmpy" (`auvcmg.loop`) or "compiled" (`auvcmg.compiled`, the binary at
+    `master_path`, default this checkout's build); the rows are the same but for `master`
+    and `wall_s`, so one table may hold runs of both."""
     log = log or (lambda *a: None)
+    master_blob = load_master(master, master_path)
     plant, ctrl = load_fmus(fmu_dir)
     base = load_base(fmu_dir, plant, ctrl)
     if cfg.kind == "grid":
@@ -238,7 +271,8 @@ def run_campaign(cfg: Config, n: Optional[int], seed: int, out: str, *, schedule
 
     with dask_client(scheduler, workers) as client:
         fut_plant, fut_ctrl = client.scatter([plant, ctrl], broadcast=True, hash=False)
-        futures = [client.submit(execute, spec, cfg_json, fut_plant, fut_ctrl, pure=False,
+        fut_master = None if master_blob is None else client.scatter(master_blob, broadcast=True, hash=False)
+        futures = [client.submit(execute, spec, cfg_json, fut_plant, fut_ctrl, fut_master, pure=False,
                                  key=f"run-{seed}-{spec['run']}-{uuid.uuid4().hex[:12]}") for spec in specs]
         bar = None
         if progress:
@@ -269,21 +303,23 @@ def run_campaign(cfg: Config, n: Optional[int], seed: int, out: str, *, schedule
     return stats
 
 
-def run_serial(cfg: Config, seed: int, index: int, fmu_dir: str = FMU_DIR) -> dict:
+def run_serial(cfg: Config, seed: int, index: int, fmu_dir: str = FMU_DIR, master: str = "fmpy") -> dict:
     """Run (seed, index) in this process, without dask: the row the campaign would write."""
     plant, ctrl = load_fmus(fmu_dir)
     base = load_base(fmu_dir, plant, ctrl)
-    return execute(make_spec(cfg, base, seed, index), cfg.to_json(), plant, ctrl)
+    return execute(make_spec(cfg, base, seed, index), cfg.to_json(), plant, ctrl, load_master(master))
 
 
-def verify(path: str, k: int = 2, fmu_dir: str = FMU_DIR, seed: int = 0) -> List[dict]:
+def verify(path: str, k: int = 2, fmu_dir: str = FMU_DIR, seed: int = 0, master: str = "fmpy") -> List[dict]:
     """Re-run k rows of a results table (chosen with `seed`) in this process with the FMUs of
-    `fmu_dir` and compare every metric bit for bit: a check that a table still describes the
-    FMUs as they are now (the digests in its metadata name the FMUs it was made with)."""
+    `fmu_dir` (and `master`) and compare every metric bit for bit: a check that a table still
+    describes the FMUs as they are now (the digests in its metadata name the FMUs it was made
+    with)."""
     from ..metrics import run_metrics
 
     df, info = read_table(path)
     cfg = Config.from_json(json.dumps(info["config"]))
+    master_blob = load_master(master)
     plant, ctrl = load_fmus(fmu_dir)
     base = load_base(fmu_dir, plant, ctrl)
     pick = np.random.default_rng(seed).choice(len(df), size=min(k, len(df)), replace=False)
@@ -291,7 +327,7 @@ def verify(path: str, k: int = 2, fmu_dir: str = FMU_DIR, seed: int = 0) -> List
     for i in sorted(int(x) for x in pick):
         row = df.iloc[i].to_dict()
         case = spec_from_row(row)
-        res = simulate(plant, ctrl, case["plant"], case["controller"], cfg.stop, cfg.step, cfg.record_every)
+        res = simulate_with(master_blob, plant, ctrl, case["plant"], case["controller"], cfg)
         m = run_metrics(res.res, J0=float(case["controller"]["J0"]),
                         tau_max=float(case["controller"].get("tau_max", base.ctrl["tau_max"])),
                         sing_eps=float(case["controller"].get("sing_eps", base.ctrl["sing_eps"])),
