@@ -20,11 +20,16 @@ pub fn initial_state(p: &Params, t0: f64, m: &Measured) -> State {
 /// [`advance`] integrates the first ten components with RK4 and `w` with
 /// [`compensator_step`], not this `w'` directly.
 pub fn derivatives(p: &Params, t: f64, x: &State, m: &Measured) -> State {
-    derivatives_held(p, x, m, &held(p, m, &GimbalTrig::new(p.beta, &m.delta)), &reference_rate(p, t)).0
+    let (mut dx, c) = derivatives_held(p, x, m, &held(p, m, &GimbalTrig::new(p.beta, &m.delta)), &reference_rate(p, t));
+    let dw = compensator_rate(p, &block3(x, IX_W), &c.delta_tau, &c.s);
+    dx[IX_W..IX_W + 3].copy_from_slice(&dw);
+    dx
 }
 
-/// [`derivatives`] with the measurement-only part and the reference precomputed; also
-/// returns the evaluated law (the first RK4 stage's is the one the compensator step needs).
+/// [`derivatives`] without `w'` (0 there: [`advance`] steps `w` with [`compensator_step`],
+/// so the RK4 stages would discard it), with the measurement-only part and the reference
+/// precomputed; also returns the evaluated law (the first RK4 stage's is the one the
+/// compensator step needs).
 fn derivatives_held(p: &Params, x: &State, m: &Measured, hm: &Held, reference: &Reference) -> (State, Core) {
     let c = evaluate(p, x, m, hm, reference);
     let mut dx = [0.0; NS];
@@ -33,8 +38,6 @@ fn derivatives_held(p: &Params, x: &State, m: &Measured, hm: &Held, reference: &
     let (ds, dg) = observer_rates(p, &c.s, &block3(x, IX_SHAT), &block3(x, IX_GHAT), &c.drive);
     dx[IX_SHAT..IX_SHAT + 3].copy_from_slice(&ds);
     dx[IX_GHAT..IX_GHAT + 3].copy_from_slice(&dg);
-    let dw = compensator_rate(p, &block3(x, IX_W), &c.delta_tau, &c.s);
-    dx[IX_W..IX_W + 3].copy_from_slice(&dw);
     (dx, c)
 }
 
