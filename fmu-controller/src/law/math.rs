@@ -19,6 +19,39 @@ pub fn sgn(x: f64) -> f64 {
     }
 }
 
+/// Largest `|a ln x|` for which [`abs_pow_from_ln`] uses `exp(a ln x)`: `exp` of it is a normal
+/// number (`e^-700 ~ 1e-304`), so neither path overflows nor goes subnormal where the
+/// other does not, and the error bound of [`abs_pow_from_ln`] (proportional to `|a ln x|`) stays
+/// the one tested.
+const EXP_LN_MAX: f64 = 700.0;
+
+/// `ln x` for [`abs_pow_from_ln`], or `None` where the powers fall back to `libm::pow`: `x`
+/// not a positive, normal, finite number (0, subnormal, Inf, NaN keep exactly `pow`'s
+/// results).
+#[inline]
+fn ln_for_pow(x: f64) -> Option<f64> {
+    if (f64::MIN_POSITIVE..f64::INFINITY).contains(&x) { Some(libm::log(x)) } else { None }
+}
+
+/// `x^a` (`x > 0`) from `ln_x = ln x` ([`ln_for_pow`]): `exp(a ln x)` for the exponents of
+/// the law's powers, `0 < a < 2`, `a != 1` (the observer's `alpha_1` in (0.5, 1) and
+/// `beta_1 = 1/alpha_1`), while `|a ln x| <= EXP_LN_MAX`; `libm::pow` otherwise (`a = 1` gives `x` exactly, as
+/// `pow` does). `libm::log` + `libm::exp` cost about half of `libm::pow` (40 % of the
+/// closed loop's instructions went to `pow`), and one `ln` serves several exponents of
+/// the same `x`.
+///
+/// Not `pow`'s bits: `pow` carries `ln x` in extra precision, here `ln x` is rounded
+/// (`log`: < 1 ulp) and so is `a ln x`, an absolute error of up to `1.5 |a ln x| 2^-52`
+/// in the exponent, i.e. a relative error of that size in the result, plus `exp`'s
+/// (< 1 ulp): within `2 + 3 |a ln x|` ulp of `pow` (test `sig_and_double_matches_pow`). For
+/// `1e-12 <= x <= 1` (`|a ln x| < 56`) the bound is 170 ulp, measured at most 50 (relative
+/// 1e-14); the closed loop moves by rounding level (docs/PERFORMANCE.md).
+#[inline]
+fn abs_pow_from_ln(x: f64, ln_x: f64, a: f64) -> f64 {
+    let y = a * ln_x;
+    if a > 0.0 && a < 2.0 && a != 1.0 && y.abs() <= EXP_LN_MAX { libm::exp(y) } else { libm::pow(x, a) }
+}
+
 /// `sig^a(x) = sign(x) |x|^a`. Defined as 0 at `x = 0` for every exponent, so
 /// `0^a` with `a <= 0` never yields Inf/NaN.
 #[inline]
@@ -26,32 +59,36 @@ pub fn sig(x: f64, a: f64) -> f64 {
     if x == 0.0 { 0.0 } else { sgn(x) * libm::pow(x.abs(), a) }
 }
 
-/// `[sig^a(x), sig^(2a-1)(x)]` with one `pow` instead of two, the pairs of exponents the
-/// observer (22) uses (`alpha_2 = 2 alpha_1 - 1`, `beta_2 = 2 beta_1 - 1`):
-/// `|x|^(2a-1) = |x|^a (|x|^a / |x|)`. Two more roundings than `pow` (a division and a
-/// product, so within about 3 ulp of the correctly rounded value instead of 1).
+/// `[sig^a(x), sig^(2a-1)(x)]` for each exponent `a` of `exps`, with one `ln|x|` for all of
+/// them ([`abs_pow_from_ln`]) and no power for `2a - 1`: the pairs of exponents the
+/// observer (22) uses (`alpha_2 = 2 alpha_1 - 1`, `beta_2 = 2 beta_1 - 1`, both from one
+/// `ln|e|`): `|x|^(2a-1) = |x|^a (|x|^a / |x|)`, two more roundings than the power
+/// `|x|^a` itself (a division and a product), and twice its relative error.
 /// For `a` in (0.5, 2) (the observer's `alpha_1` in (0.5, 1) and `beta_1 = 1/alpha_1`) no
 /// intermediate overflows or underflows where the result does not: `|x|^a / |x| =
 /// |x|^(a-1)` with `|a - 1| < 1` stays within the range of `x` and `1`, and `|x|^a` only
 /// overflows (underflows) where `|x|^(2a-1)` does too for `a > 1` (for `a < 1` it lies
 /// between `|x|` and `1`). `x = 0` gives `[0, 0]` like [`sig`]; non-finite or subnormal `x`,
-/// a subnormal `|x|^a` and other exponents fall back to two `pow` calls.
+/// a subnormal `|x|^a` and other exponents fall back to `pow` for both powers.
 #[inline]
-pub fn sig_and_double(x: f64, a: f64) -> [f64; 2] {
+pub fn sig_and_double<const N: usize>(x: f64, exps: [f64; N]) -> [[f64; 2]; N] {
     if x == 0.0 {
-        return [0.0, 0.0];
+        return [[0.0, 0.0]; N];
     }
     let ax = x.abs();
-    if !(ax.is_finite() && a > 0.5 && a < 2.0) {
-        return [sig(x, a), sig(x, 2.0 * a - 1.0)];
-    }
-    let pa = libm::pow(ax, a);
     let s = sgn(x);
-    if ax < f64::MIN_POSITIVE || pa < f64::MIN_POSITIVE {
-        // subnormal x or x^a: too few bits for the identity
-        return [s * pa, sig(x, 2.0 * a - 1.0)];
-    }
-    [s * pa, s * (pa * (pa / ax))]
+    let ln_x = ln_for_pow(ax);
+    exps.map(|a| {
+        let Some(l) = ln_x.filter(|_| a > 0.5 && a < 2.0) else {
+            return [sig(x, a), sig(x, 2.0 * a - 1.0)];
+        };
+        let pa = abs_pow_from_ln(ax, l, a);
+        if pa < f64::MIN_POSITIVE {
+            // a subnormal x^a: too few bits for the identity
+            return [s * pa, sig(x, 2.0 * a - 1.0)];
+        }
+        [s * pa, s * (pa * (pa / ax))]
+    })
 }
 
 /// The observer's bounded switching function (23) with the signs docs/MODEL.md §2.5 fixes

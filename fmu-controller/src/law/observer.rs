@@ -17,8 +17,7 @@ pub fn observer_rates(
     for i in 0..3 {
         let e = s[i] - s_hat[i];
         let sg = sgmf(e, p.l1, p.l2);
-        let [sa1, sa2] = sig_and_double(e, a1);
-        let [sb1, sb2] = sig_and_double(e, b1);
+        let [[sa1, sa2], [sb1, sb2]] = sig_and_double(e, [a1, b1]);
         ds[i] = drive[i] + g_hat[i] + p.g1 * (sa1 + sb1) + p.g2 * sg;
         dg[i] = p.g3 * (sa2 + sb2) + p.g4 * sg;
     }

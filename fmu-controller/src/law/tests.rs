@@ -877,14 +877,18 @@ fn closed_loop_case2_smoke() {
     assert!(worst_late < 0.2, "{worst_late}");
 }
 
-/// `sig_and_double(x, a)` against two independent `pow` calls, over 600 orders of magnitude
-/// of `|x|` (including subnormals and values near overflow) and the exponents the observer
-/// can be given (`alpha_1` in (0.5, 1), `beta_1 = 1/alpha_1`).
+/// `sig_and_double(x, [a, b])` against independent `pow` calls, over 600 orders of
+/// magnitude of `|x|` (including subnormals and values near overflow) and the exponents the
+/// observer can be given (`alpha_1` in (0.5, 1), `beta_1 = 1/alpha_1`).
+///
+/// The bound: `exp(a ln|x|)` with `ln|x|` and `a ln|x|` rounded is within `2 + 3 |a ln|x||`
+/// ulp of `pow` (docs of `abs_pow_from_ln`: the rounding of `ln` (< 1 ulp) and of the
+/// product carried into the exponent, `exp`'s and `pow`'s own errors); `|x|^(2a-1) =
+/// |x|^a (|x|^a / |x|)` doubles that relative error and adds a division, a product and
+/// `pow`'s error: `4 + 6 |a ln|x||`. Results that are subnormal carry fewer bits: compared
+/// absolutely at the smallest normal's scale.
 #[test]
 fn sig_and_double_matches_pow() {
-    // pow is within 1 ulp of the true value; the identity adds a division and a product
-    // (1/2 ulp each) to one pow's error, so 4 ulp between the two bounds both. Results that
-    // are subnormal carry fewer bits: compared absolutely at the smallest normal's scale.
     let ulps = |got: f64, want: f64| -> f64 {
         if got == want {
             return 0.0;
@@ -893,32 +897,45 @@ fn sig_and_double_matches_pow() {
         (got - want).abs() / (scale * f64::EPSILON)
     };
     let mut rng = Rng(0x005E_ED0F_5165);
-    let mut worst = 0.0f64;
+    // worst ulp over the whole range, and over the observer's working range 1e-12 <= |x| <= 1
+    let (mut worst, mut worst_working) = (0.0f64, 0.0f64);
     for _ in 0..20_000 {
         let a1 = rng.range(0.5 + 1e-9, 1.0 - 1e-9);
-        let a = if rng.unit() < 0.5 { a1 } else { 1.0 / a1 };
-        let mag = libm::exp10(rng.range(-320.0, 300.0));
+        let decades = rng.range(-320.0, 300.0);
+        let mag = libm::exp10(decades);
         let x = if rng.unit() < 0.5 { mag } else { -mag };
-        let [s1, s2] = sig_and_double(x, a);
-        let w1 = sgn(x) * libm::pow(x.abs(), a);
-        let w2 = sgn(x) * libm::pow(x.abs(), 2.0 * a - 1.0);
-        assert_eq!(s1.to_bits(), w1.to_bits(), "x = {x:e}, a = {a}");
-        assert_eq!(s2.is_finite(), w2.is_finite(), "x = {x:e}, a = {a}: {s2:e} vs {w2:e}");
-        if w2.is_finite() {
-            let u = ulps(s2, w2);
-            worst = worst.max(u);
-            assert!(u <= 4.0, "x = {x:e}, a = {a}: {s2:e} vs pow {w2:e} ({u} ulp)");
+        let got = sig_and_double(x, [a1, 1.0 / a1]);
+        for (k, a) in [a1, 1.0 / a1].into_iter().enumerate() {
+            let [s1, s2] = got[k];
+            let w1 = sgn(x) * libm::pow(x.abs(), a);
+            let w2 = sgn(x) * libm::pow(x.abs(), 2.0 * a - 1.0);
+            let y = (a * libm::log(x.abs())).abs();
+            assert_eq!(s1.is_finite(), w1.is_finite(), "x = {x:e}, a = {a}: {s1:e} vs {w1:e}");
+            assert_eq!(s2.is_finite(), w2.is_finite(), "x = {x:e}, a = {a}: {s2:e} vs {w2:e}");
+            let (u1, u2) = (ulps(s1, w1), if w2.is_finite() { ulps(s2, w2) } else { 0.0 });
+            assert!(u1 <= 2.0 + 3.0 * y, "x = {x:e}, a = {a}: {s1:e} vs pow {w1:e} ({u1} ulp)");
+            assert!(u2 <= 4.0 + 6.0 * y, "x = {x:e}, a = {a}: {s2:e} vs pow {w2:e} ({u2} ulp)");
+            worst = worst.max(u1).max(u2);
+            if (-12.0..=0.0).contains(&decades) {
+                worst_working = worst_working.max(u1).max(u2);
+            }
         }
     }
-    assert!(worst > 0.0, "the identity is never exact everywhere: the comparison did not run");
-    // the exact cases and the fallbacks
-    assert_eq!(sig_and_double(0.0, 0.7), [0.0, 0.0]);
-    assert_eq!(sig_and_double(-0.0, 0.7), [0.0, 0.0]);
-    assert_eq!(sig_and_double(f64::INFINITY, 0.7), [f64::INFINITY, f64::INFINITY]);
-    assert_eq!(sig_and_double(f64::NEG_INFINITY, 1.5), [f64::NEG_INFINITY, f64::NEG_INFINITY]);
-    assert!(sig_and_double(f64::NAN, 0.7).iter().all(|v| v.is_nan()));
+    // measured (this seed): 1027 ulp overall (|a ln|x|| up to 700), 50 ulp for
+    // 1e-12 <= |x| <= 1 (bound there: 4 + 6 * 55)
+    assert!(worst > 0.0, "exp(a ln x) is never pow everywhere: the comparison did not run");
+    assert!(worst_working <= 64.0, "{worst_working} ulp over 1e-12 <= |x| <= 1");
+    // the exact cases and the fallbacks (pow's results)
+    assert_eq!(sig_and_double(0.0, [0.7]), [[0.0, 0.0]]);
+    assert_eq!(sig_and_double(-0.0, [0.7]), [[0.0, 0.0]]);
+    assert_eq!(sig_and_double(f64::INFINITY, [0.7]), [[f64::INFINITY, f64::INFINITY]]);
+    assert_eq!(sig_and_double(f64::NEG_INFINITY, [1.5]), [[f64::NEG_INFINITY, f64::NEG_INFINITY]]);
+    assert!(sig_and_double(f64::NAN, [0.7, 1.5]).iter().flatten().all(|v| v.is_nan()));
+    let sub = 1e-310;
+    let want = |a: f64| [-libm::pow(sub, a), -libm::pow(sub, 2.0 * a - 1.0)];
+    assert_eq!(sig_and_double(-sub, [0.7, 1.5]), [want(0.7), want(1.5)], "subnormal x: pow");
     // an exponent outside (0.5, 2): two pow calls, exact here
-    assert_eq!(sig_and_double(-2.0, 3.0), [-8.0, -32.0]);
+    assert_eq!(sig_and_double(-2.0, [3.0]), [[-8.0, -32.0]]);
 }
 
 /// The sub-step reuses the reference at the shared stage time t + h/2 and the law evaluated
