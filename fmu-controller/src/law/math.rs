@@ -35,10 +35,11 @@ fn ln_for_pow(x: f64) -> Option<f64> {
 
 /// `x^a` (`x > 0`) from `ln_x = ln x` ([`ln_for_pow`]): `exp(a ln x)` for the exponents of
 /// the law's powers, `0 < a < 2`, `a != 1` (the observer's `alpha_1` in (0.5, 1) and
-/// `beta_1 = 1/alpha_1`), while `|a ln x| <= EXP_LN_MAX`; `libm::pow` otherwise (`a = 1` gives `x` exactly, as
-/// `pow` does). `libm::log` + `libm::exp` cost about half of `libm::pow` (40 % of the
-/// closed loop's instructions went to `pow`), and one `ln` serves several exponents of
-/// the same `x`.
+/// `beta_1 = 1/alpha_1`, the reaching law's and compensator's `c`, in (0, 1) for the
+/// proof), while `|a ln x| <= EXP_LN_MAX`; `libm::pow` otherwise (`a = 1` gives `x`
+/// exactly, as `pow` does). `libm::log` + `libm::exp` cost about half of `libm::pow` (40 %
+/// of the closed loop's instructions went to `pow`), and one `ln` serves several exponents
+/// of the same `x`.
 ///
 /// Not `pow`'s bits: `pow` carries `ln x` in extra precision, here `ln x` is rounded
 /// (`log`: < 1 ulp) and so is `a ln x`, an absolute error of up to `1.5 |a ln x| 2^-52`
@@ -52,11 +53,21 @@ fn abs_pow_from_ln(x: f64, ln_x: f64, a: f64) -> f64 {
     if a > 0.0 && a < 2.0 && a != 1.0 && y.abs() <= EXP_LN_MAX { libm::exp(y) } else { libm::pow(x, a) }
 }
 
-/// `sig^a(x) = sign(x) |x|^a`. Defined as 0 at `x = 0` for every exponent, so
-/// `0^a` with `a <= 0` never yields Inf/NaN.
+/// `x^a` for `x >= 0` (or non-finite): [`abs_pow_from_ln`] where it applies, `libm::pow`
+/// elsewhere.
+#[inline]
+fn abs_pow(x: f64, a: f64) -> f64 {
+    match ln_for_pow(x) {
+        Some(l) => abs_pow_from_ln(x, l, a),
+        None => libm::pow(x, a),
+    }
+}
+
+/// `sig^a(x) = sign(x) |x|^a` ([`abs_pow`]). Defined as 0 at `x = 0` for every exponent,
+/// so `0^a` with `a <= 0` never yields Inf/NaN.
 #[inline]
 pub fn sig(x: f64, a: f64) -> f64 {
-    if x == 0.0 { 0.0 } else { sgn(x) * libm::pow(x.abs(), a) }
+    if x == 0.0 { 0.0 } else { sgn(x) * abs_pow(x.abs(), a) }
 }
 
 /// `[sig^a(x), sig^(2a-1)(x)]` for each exponent `a` of `exps`, with one `ln|x|` for all of

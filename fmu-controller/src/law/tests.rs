@@ -938,6 +938,50 @@ fn sig_and_double_matches_pow() {
     assert_eq!(sig_and_double(-2.0, [3.0]), [[-8.0, -32.0]]);
 }
 
+/// `sig(x, a)` against an independent `pow`, over 600 orders of magnitude of `|x|` and the
+/// exponents it takes `exp(a ln|x|)` for (`0 < a < 2`): within `2 + 3 |a ln|x||` ulp (the
+/// bound of `sig_and_double_matches_pow`), and `pow`'s own results where it falls back
+/// (`a = 1`, other exponents, `x` = 0, subnormal or non-finite).
+#[test]
+fn sig_matches_pow() {
+    let ulps = |got: f64, want: f64| -> f64 {
+        if got == want {
+            return 0.0;
+        }
+        (got - want).abs() / (want.abs().max(f64::MIN_POSITIVE) * f64::EPSILON)
+    };
+    let mut rng = Rng(0x0051_6C0F_F0E5);
+    let mut worst_working = 0.0f64;
+    for _ in 0..20_000 {
+        let a = rng.range(1e-9, 2.0 - 1e-9);
+        let decades = rng.range(-320.0, 300.0);
+        let mag = libm::exp10(decades);
+        let x = if rng.unit() < 0.5 { mag } else { -mag };
+        let (got, want) = (sig(x, a), sgn(x) * libm::pow(x.abs(), a));
+        let y = (a * libm::log(x.abs())).abs();
+        let u = ulps(got, want);
+        assert!(u <= 2.0 + 3.0 * y, "x = {x:e}, a = {a}: {got:e} vs pow {want:e} ({u} ulp)");
+        if (-12.0..=0.0).contains(&decades) {
+            worst_working = worst_working.max(u);
+        }
+    }
+    // measured (this seed): 26 ulp for 1e-12 <= |x| <= 1 (bound there: 2 + 3 * 55)
+    assert!(worst_working > 0.0 && worst_working <= 64.0, "{worst_working} ulp over 1e-12 <= |x| <= 1");
+    // the fallbacks: pow's results (a = 1 gives x, 2 and 3 exact integers' powers)
+    for x in [0.0, -0.0, 1e-310, -1e-310, f64::INFINITY, f64::NEG_INFINITY, 3.5, -3.5] {
+        for a in [1.0, 2.0, 3.0, -0.5, 0.0] {
+            let want = if x == 0.0 { 0.0 } else { sgn(x) * libm::pow(x.abs(), a) };
+            assert_eq!(sig(x, a).to_bits(), want.to_bits(), "x = {x:e}, a = {a}");
+        }
+    }
+    for a in [0.3, 0.6, 1.5] {
+        for x in [1e-310, -1e-310, f64::INFINITY, f64::NEG_INFINITY] {
+            assert_eq!(sig(x, a).to_bits(), (sgn(x) * libm::pow(x.abs(), a)).to_bits(), "x = {x:e}, a = {a}");
+        }
+        assert!(sig(f64::NAN, a).is_nan(), "as pow: 0 * NaN");
+    }
+}
+
 /// The sub-step reuses the reference at the shared stage time t + h/2 and the law evaluated
 /// at the first stage for the compensator; with several sub-steps per call it must equal the
 /// same number of single sub-step calls at the same times (the pre-computation of the
