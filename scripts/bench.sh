@@ -6,8 +6,11 @@
 #    same model code called natively;
 # 3. the Case 1 closed loop in fmpy on the real and on the do-nothing FMUs;
 # 4. the numpy implementation of the closed loop (tests/python/oracle) at the same step;
-# 5. scripts/bench_table.py table.
-# Modest CPU use (one core; warm-up 1 s, measurement 3 s). Extra arguments go to criterion,
+# 5. one campaign (8 runs of 60 s) with FMPy's and the compiled master, serially and on dask
+#    (LocalCluster of 1 and 2 workers, `dask scheduler` + 2 `dask worker` on loopback;
+#    about 3 minutes, both cores);
+# 6. scripts/bench_table.py table.
+# Modest CPU use (one core but step 5; warm-up 1 s, measurement 3 s). Extra arguments go to criterion,
 # e.g. `bash scripts/bench.sh plant_step` runs one group only.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -27,5 +30,8 @@ echo "== fmpy: real vs do-nothing FMUs"
 "$PYTHON" scripts/bench_table.py fmpy
 echo "== numpy closed loop"
 "$PYTHON" scripts/bench_table.py numpy
+echo "== campaign: FMPy's and the compiled master, serial and on dask"
+cargo build --release -q -p fmu-host --bin campaign-master
+"$PYTHON" scripts/bench_table.py campaign
 echo "== table"
 "$PYTHON" scripts/bench_table.py table

@@ -2,6 +2,7 @@
 
     python scripts/bench_table.py fmpy  [--stop 60] [--repeats 2]   # real vs null FMUs in fmpy
     python scripts/bench_table.py numpy [--stop 2]                   # numpy closed loop (oracle)
+    python scripts/bench_table.py campaign [--n 8]                   # one campaign, both masters, dask
     python scripts/bench_table.py table                               # criterion + the two above
     python scripts/bench_table.py table --doc [MD]                    # ... also into docs/PERFORMANCE.md
 
@@ -14,6 +15,8 @@ independent numpy implementation of the closed loop (`tests/python/oracle/closed
 on Case 1 at the same 1 ms step. `table` reads criterion's estimates from
 `target/criterion/` and the two JSON files written to `target/bench/`, and prints the
 table and the goals of docs/PERFORMANCE.md (with `--doc`, also into its generated block).
+`campaign` runs one campaign with FMPy's and the compiled master, serially and on dask
+(`auvcmg.campaign.throughput`), into `target/bench/campaign.json`.
 Only wall-clock medians/minima are reported;
 nothing here asserts a duration.
 """
@@ -87,6 +90,13 @@ def cmd_numpy(args):
     n = int(round(args.stop / H))
     print(f"numpy closed loop: {dt:.2f} s for {n} steps = {dt / n * 1e6:.0f} us per step")
     _write("numpy.json", {"stop": args.stop, "step": H, "steps": n, "seconds": dt})
+
+
+def cmd_campaign(args):
+    """The campaign of auvcmg.campaign.throughput with both masters, serial and on dask."""
+    from .campaign.throughput import measure
+
+    _write("campaign.json", measure(n=args.n))
 
 
 def _write(name, obj):
@@ -174,11 +184,68 @@ def cmd_table(_args):
         print(f"| do-nothing FMUs, same variables, same runtime | {null:.3f} | {_us(null / n)} |")
         print(f"| our share (t_real - t_null) / t_real | {share * 100:.1f} % | {_us((real - null) / n)} |")
         goals.append(("our share of an fmpy run < 20 %", share < 0.20, f"{share * 100:.1f} %"))
+    cj = OUT_DIR / "campaign.json"
+    if cj.is_file():
+        goals += _campaign_tables(json.loads(cj.read_text()))
     print()
     print("| goal | met | measured |")
     print("|---|---|---:|")
     for g, ok, v in goals:
         print(f"| {g} | {'yes' if ok else 'NO'} | {v} |")
+
+
+def _campaign_tables(d):
+    """The campaign tables (auvcmg.campaign.throughput) and their goal rows."""
+    c, ms = d["campaign"], d["masters"]
+    print()
+    print(f"Campaign: Case {c['case']}, {c['n']} runs of {c['stop']:g} s at {c['step'] * 1e3:g} ms, presets "
+          f"{','.join(c['presets'])}, spread U({c['spread'][0]:g}, {c['spread'][1]:g}), seed {c['seed']}. "
+          f"Rows of the two masters identical (all columns but `master`, `wall_s`): "
+          f"{'yes' if d.get('masters_same_rows') else 'NO'}.")
+    print()
+    print("| master, one core, no dask | run: stepping and recording (s) | row: metrics (s) | s per run "
+          "| runs/s per core | against fmpy |")
+    print("|---|---:|---:|---:|---:|---:|")
+    base = ms["fmpy"]["serial"]["run_s"] if "fmpy" in ms else None
+    for name, m in ms.items():
+        sr = m["serial"]
+        ratio = f"{base / sr['run_s']:.2f}x" if base else ""
+        print(f"| {name} | {sr['sim_s']:.3f} | {sr['row_s']:.4f} | {sr['run_s']:.3f} | {1 / sr['run_s']:.3f} | {ratio} |")
+    print()
+    print("| master | where | workers | start-up (s) | compute (s) | runs/s | efficiency | dask per run (s) "
+          "| rows as serial |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---|")
+    where = {"local_1": "LocalCluster", "local_2": "LocalCluster",
+             "distributed_2": "`dask scheduler` + 2 `dask worker`, loopback"}
+    est = {}
+    for name, m in ms.items():
+        run_s = m["serial"]["run_s"]
+        for key, r in m["dask"].items():
+            rate = c["n"] / r["compute_s"]
+            eff = rate * run_s / r["workers"]
+            over = r["compute_s"] * r["workers"] / c["n"] - r["run_wall_mean_s"] - m["serial"]["row_s"]
+            print(f"| {name} | {where[key]} | {r['workers']} | {r['startup_s']:.2f} | {r['compute_s']:.2f} | "
+                  f"{rate:.3f} | {eff * 100:.0f} % | {over:+.3f} | {'yes' if r['same_rows'] else 'NO'} |")
+            if key == "local_1":
+                est[name] = (run_s, over)
+    ck = d.get("checkpoint")
+    if est:
+        print()
+        print("| 64 cores, estimated | s per run and core | runs/s | runs/hour |")
+        print("|---|---:|---:|---:|")
+        for name, (run_s, over) in est.items():
+            per = run_s + max(over, 0.0)
+            print(f"| {name} | {per:.3f} | {64 / per:.1f} | {64 / per * 3600:,.0f} |")
+        if ck:
+            w = ck["write_s"] / ck["rows"]
+            print()
+            print(f"A checkpoint rewrites the whole table: {ck['rows']} rows took {ck['write_s']:.3f} s "
+                  f"({w * 1e6:.1f} us per row).")
+    goals = []
+    if "fmpy" in ms and "compiled" in ms:
+        r = ms["fmpy"]["serial"]["run_s"] / ms["compiled"]["serial"]["run_s"]
+        goals.append(("compiled campaign master >= 5x the fmpy master (runs/s per core)", r >= 5, f"{r:.2f}x"))
+    return goals
 
 
 DOC_BLOCK = "scripts/bench_table.py table --doc"
@@ -214,6 +281,8 @@ def main():
     f = sub.add_parser("fmpy")
     f.add_argument("--stop", type=float, default=60.0)
     f.add_argument("--repeats", type=int, default=2)
+    c = sub.add_parser("campaign")
+    c.add_argument("--n", type=int, default=8, help="runs of the campaign (60 s each)")
     n = sub.add_parser("numpy")
     n.add_argument("--stop", type=float, default=2.0)
     t = sub.add_parser("table")
@@ -223,7 +292,7 @@ def main():
     if args.cmd == "table" and args.doc:
         cmd_table_doc(args)
         return
-    {"fmpy": cmd_fmpy, "numpy": cmd_numpy, "table": cmd_table}[args.cmd](args)
+    {"fmpy": cmd_fmpy, "numpy": cmd_numpy, "campaign": cmd_campaign, "table": cmd_table}[args.cmd](args)
 
 
 if __name__ == "__main__":

@@ -204,6 +204,20 @@ def test_compiled_master_fails_where_fmpy_fails(fmu_dir, change, fails_in, at):
         assert x.dtype == y.dtype and x.shape == y.shape and x.tobytes() == y.tobytes()
 
 
+def test_throughput_benchmark_compares_equal_tables(fmu_dir):
+    """The machinery of `bench_table.py campaign` (auvcmg.campaign.throughput) on 2 runs of
+    0.2 s: both masters, serial, LocalCluster of 1 and 2 workers, and a `dask scheduler` with
+    two `dask worker` processes on loopback all give the serial table; no figure is checked."""
+    from auvcmg.campaign.throughput import measure
+
+    d = measure(n=2, fmu_dir=fmu_dir, log=lambda *a: None, stop=0.2)
+    assert d["masters_same_rows"] is True
+    for name, m in d["masters"].items():
+        assert set(m["dask"]) == {"local_1", "local_2", "distributed_2"}, name
+        assert all(r["same_rows"] is True for r in m["dask"].values()), (name, m["dask"])
+        assert m["serial"]["run_s"] > 0
+
+
 # ---------------------------------------------------------------------------------------
 # Sampling (no FMU needed)
 # ---------------------------------------------------------------------------------------

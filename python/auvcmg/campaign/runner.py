@@ -272,6 +272,8 @@ def run_campaign(cfg: Config, n: Optional[int], seed: int, out: str, *, schedule
     with dask_client(scheduler, workers) as client:
         fut_plant, fut_ctrl = client.scatter([plant, ctrl], broadcast=True, hash=False)
         fut_master = None if master_blob is None else client.scatter(master_blob, broadcast=True, hash=False)
+        ready = time.time()
+        stats["startup_s"] = ready - started  # the cluster's start (or connection) and the broadcast
         futures = [client.submit(execute, spec, cfg_json, fut_plant, fut_ctrl, fut_master, pure=False,
                                  key=f"run-{seed}-{spec['run']}-{uuid.uuid4().hex[:12]}") for spec in specs]
         bar = None
@@ -297,8 +299,9 @@ def run_campaign(cfg: Config, n: Optional[int], seed: int, out: str, *, schedule
                     f.cancel()
             if rows:
                 stats["rows"] = save()
+            stats["compute_s"] = time.time() - ready  # first submit to the last row written
     stats["executed"] = len(rows)
-    stats["wall_s"] = time.time() - started
+    stats["wall_s"] = time.time() - started  # with the cluster's start and its shutdown
     log(f"campaign: {len(rows)} runs in {stats['wall_s']:.1f} s; {stats['rows']} rows in {out}")
     return stats
 
