@@ -4,13 +4,16 @@
 # idle), then writes every table of it (`campaign summary`, `compare`, `verify`) into the
 # generated block of docs/CAMPAIGN.md.
 #
-#   bash scripts/campaign-study.sh [--tiny] [--out-dir DIR] [--doc MD] [--workers K]
+#   bash scripts/campaign-study.sh [--tiny] [--out-dir DIR] [--doc MD] [--workers K] [--master M]
 #
 #   --tiny        the same commands with 2 runs of 3 s each and a 2-point sizing grid over
 #                 2-3 s (a test of the machinery, about 1 min; its tables mean nothing)
 #   --out-dir     where the Parquet files go (default results/campaign, git-ignored)
 #   --doc         the document to write (default docs/CAMPAIGN.md)
 #   --workers     dask LocalCluster worker processes (default 2)
+#   --master      compiled (default: host crate's campaign-master, built here) or fmpy; the
+#                 rows are the same bit for bit (docs/CAMPAIGN.md section 3), the compiled
+#                 master is several times faster
 #
 # A table whose file already holds the runs made with the same FMUs and configuration is
 # resumed (nothing is re-run); one made with other FMUs is re-run from scratch (--overwrite).
@@ -22,6 +25,7 @@ py="${PYTHON:-$root/.venv/bin/python}"
 out=results/campaign
 doc=docs/CAMPAIGN.md
 workers=2
+master=compiled
 tiny=0
 while [ $# -gt 0 ]; do
     case "$1" in
@@ -29,11 +33,16 @@ while [ $# -gt 0 ]; do
     --out-dir) out="$2"; shift ;;
     --doc) doc="$2"; shift ;;
     --workers) workers="$2"; shift ;;
+    --master) master="$2"; shift ;;
     *) echo "campaign-study.sh: unknown argument $1" >&2; exit 2 ;;
     esac
     shift
 done
 mkdir -p "$out"
+if [ "$master" = compiled ]; then
+    source scripts/cargo-env.sh
+    cargo build --release -q -p fmu-host --bin campaign-master
+fi
 
 if [ "$tiny" = 1 ]; then
     n60=2 n30=2 n24=2 stop=3 sizeA="200,300" sizeB="200,300" stops="2,3"
@@ -44,10 +53,10 @@ fi
 # One campaign: resumed when the file matches the FMUs and the configuration, else re-run.
 campaign() {
     local rc=0
-    "$py" -m auvcmg.campaign "$@" --workers "$workers" --no-progress >/dev/null || rc=$?
+    "$py" -m auvcmg.campaign "$@" --workers "$workers" --master "$master" --no-progress >/dev/null || rc=$?
     if [ "$rc" = 2 ]; then
         echo "   (made with other FMUs or another configuration: re-running)"
-        "$py" -m auvcmg.campaign "$@" --workers "$workers" --no-progress --overwrite >/dev/null
+        "$py" -m auvcmg.campaign "$@" --workers "$workers" --master "$master" --no-progress --overwrite >/dev/null
     elif [ "$rc" != 0 ]; then
         return "$rc"
     fi
