@@ -36,7 +36,14 @@ def test_cross_tool_doc_shows_the_committed_references():
     cc = json.loads((ROOT / "reference" / "cross_check.json").read_text())
     assert docblock.read_block(doc, cross_check.DOC_BLOCK) == cross_check.doc_tables(cc).strip("\n"), \
         "docs/CROSS-TOOL.md is not rendered from reference/cross_check.json: python scripts/cross_check.py --doc"
-    # And an edited figure would be noticed.
-    edited = doc.replace("| 4.6e-12 |", "| 4.7e-12 |", 1)
+    # And an edited figure would be noticed: the block's first figure like `| 2.2e-11 |`,
+    # its mantissa changed (found, not named: a re-baseline moves the figures).
+    import re
+
+    block = docblock.read_block(doc, cross_check.DOC_BLOCK)
+    m = re.search(r"\| (\d)\.(\d)e-(\d+) \|", block)
+    assert m, "no figure of the form d.de-NN in the CROSS-TOOL block"
+    other = f"| {m.group(1)}.{(int(m.group(2)) + 1) % 10}e-{m.group(3)} |"
+    edited = doc.replace(block, block.replace(m.group(0), other, 1), 1)
     assert edited != doc
     assert docblock.read_block(edited, cross_check.DOC_BLOCK) != cross_check.doc_tables(cc).strip("\n")
