@@ -7,9 +7,9 @@
 #   docs/MOMENTUM.md      .venv/bin/python scripts/momentum_doc.py                     ~1.5 min
 #   docs/CROSS-TOOL.md,   .venv/bin/python scripts/cross_check.py --rebaseline          ~3-5 min
 #     reference/          (all masters, both cases; re-baselines reference/, then --doc)
-#   docs/PERFORMANCE.md   bash scripts/bench.sh, then scripts/bench_table.py table --doc ~5 min
+#   docs/PERFORMANCE.md   bash scripts/bench.sh, then scripts/bench_table.py table --doc ~7 min
 #   docs/RELIABILITY.md   bash scripts/reliability_doc.sh (misuse table, valgrind, fuzz) ~10 min
-#   docs/CAMPAIGN.md      bash scripts/campaign-study.sh (574 runs)                       ~25-30 min
+#   docs/CAMPAIGN.md      bash scripts/campaign-study.sh (574 runs, compiled master)      ~5 min
 #   docs/LINEARIZATION.md, cargo run --release -p fmu-host --bin linearize              (~1 s)
 #     docs/linearization.json
 #                                        * on the 2-core machine, idle, with the build done
