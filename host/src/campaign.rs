@@ -2,14 +2,15 @@
 //! auvcmg.campaign run --master compiled`) through the packaged FMUs' C ABI, call for call
 //! the FMPy master of `python/auvcmg/loop.py` (`_gauss_seidel`), so that its records, and
 //! with them the campaign's rows, are bit-identical to that master's
-//! (`tests/python/test_campaign_compiled.py` proves it on a campaign).
+//! (`tests/python/test_campaign.py` proves it on a campaign and on failing runs).
 //!
 //! The sequence, as FMPy's master makes it (the same values, the same calls, the same
 //! order on each instance):
 //!
-//! 1. per FMU, plant first: `fmi2Instantiate`, `fmi2SetupExperiment(start 0, stop t_N)`,
-//!    one `fmi2SetReal` of the Real start values, then `fmi2SetBoolean`, `fmi2SetInteger`
-//!    (each only when there are such values), `fmi2EnterInitializationMode`;
+//! 1. `fmi2Instantiate` of both (see below), then per FMU, plant first:
+//!    `fmi2SetupExperiment(start 0, stop t_N)`, one `fmi2SetReal` of the Real start values,
+//!    then `fmi2SetBoolean`, `fmi2SetInteger` (each only when there are such values),
+//!    `fmi2EnterInitializationMode`;
 //! 2. [`ClosedLoop::finish_initialization`]: exchange, exit (plant, controller), exchange;
 //! 3. record `t_0` (plant Real outputs, controller Real outputs, controller Boolean outputs
 //!    as `f64::from` of the `fmi2Boolean`, like Python's `float`), the fine record at `t_0`

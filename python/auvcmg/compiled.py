@@ -8,8 +8,13 @@ What stays in Python is what does not step the FMUs: the start values by name (t
 extraction of the FMUs (the same per-process cache, `auvcmg.loop.extracted`), the
 structured arrays, and the error text of a failed call, which is FMPy's own
 `FMICallException` built from the function and status the binary reports. The binary
-travels to the workers as bytes like the FMUs (`MasterBlob`) and is written once per
-process (`executable`).
+travels to the workers as bytes like the FMUs (an `FmuBlob`, `load_master`) and is written
+once per process (`executable`).
+
+An unknown start-value name is found before any call, where FMPy's master finds it after
+the plant's set-up: a run whose plant start values are refused by the FMU and whose
+controller start values name an unknown variable reports the KeyError here, and FMPy's
+master the refused `fmi2SetReal`. Every other run gives the same outcome.
 """
 
 import os
@@ -22,7 +27,7 @@ from typing import Dict
 
 import numpy as np
 
-from .loop import FINE, PLANT_TO_CTRL, FmuBlob, SimResult, extracted, start_lists, steps_of, table_names
+from .loop import FINE, FmuBlob, SimResult, extracted, start_lists, steps_of, table_names
 from .paths import TARGET
 
 NAME = "campaign-master"
@@ -126,7 +131,6 @@ def simulate(master: FmuBlob, plant_blob: FmuBlob, ctrl_blob: FmuBlob, plant_par
     started = time.perf_counter()
     pe, ce = extracted(plant_blob), extracted(ctrl_blob)
     names, fine_names = table_names(pe, ce)
-    assert all(n in pe.vr for n in PLANT_TO_CTRL)
     try:
         req = request(pe, ce, plant_params, ctrl_params, stop, step, record_every)
     except Exception as e:  # an unknown start value: FMPy's master fails before its first call too
