@@ -172,35 +172,40 @@ fn set_up(accept: Accept, inst: &RawInstance<'_>, start: &Start, stop: f64) -> R
     call(inst.enter_init(), accept, "fmi2EnterInitializationMode", inst)
 }
 
-/// One record at `t`: both FMUs' Real outputs and the controller's Boolean outputs.
-fn record(cl: &ClosedLoop<'_>, req: &Request, t: f64, out: &mut Outcome) -> Result<(), CallError> {
-    let (p, c, acc) = (&cl.plant, &cl.controller, cl.accept);
-    let (s1, a) = p.get_real(&req.record_plant);
-    call(s1, acc, "fmi2GetReal", p)?;
-    let (s2, b) = c.get_real(&req.record_controller);
-    call(s2, acc, "fmi2GetReal", c)?;
-    let bools = if req.record_controller_boolean.is_empty() {
-        Vec::new()
-    } else {
-        let (s3, v) = c.get_boolean(&req.record_controller_boolean);
-        call(s3, acc, "fmi2GetBoolean", c)?;
-        v
-    };
-    out.rows.push(t);
-    out.rows.extend_from_slice(&a);
-    out.rows.extend_from_slice(&b);
-    out.rows.extend(bools.into_iter().map(f64::from));
-    Ok(())
+/// One `fmi2GetReal` of `vrs` appended to `buf` in place (no allocation per call); on a
+/// failure `buf` is left as it was.
+fn append_reals(inst: &RawInstance<'_>, vrs: &[u32], acc: Accept, buf: &mut Vec<f64>) -> Result<(), CallError> {
+    let n = buf.len();
+    buf.resize(n + vrs.len(), 0.0);
+    let st = inst.get_real_into(vrs, &mut buf[n..]);
+    call(st, acc, "fmi2GetReal", inst).inspect_err(|_| buf.truncate(n))
 }
 
-/// The fine record at `t`.
+/// One record at `t`: both FMUs' Real outputs and the controller's Boolean outputs; nothing
+/// is kept of a record whose read fails (FMPy's master appends no row then).
+fn record(cl: &ClosedLoop<'_>, req: &Request, t: f64, out: &mut Outcome) -> Result<(), CallError> {
+    let (p, c, acc) = (&cl.plant, &cl.controller, cl.accept);
+    let n = out.rows.len();
+    out.rows.push(t);
+    let read = append_reals(p, &req.record_plant, acc, &mut out.rows)
+        .and_then(|()| append_reals(c, &req.record_controller, acc, &mut out.rows))
+        .and_then(|()| {
+            if req.record_controller_boolean.is_empty() {
+                return Ok(());
+            }
+            let (st, v) = c.get_boolean(&req.record_controller_boolean);
+            call(st, acc, "fmi2GetBoolean", c)?;
+            out.rows.extend(v.into_iter().map(f64::from));
+            Ok(())
+        });
+    read.inspect_err(|_| out.rows.truncate(n))
+}
+
+/// The fine record at `t` (at every communication point: no allocation).
 fn record_fine(cl: &ClosedLoop<'_>, req: &Request, t: f64, out: &mut Outcome) -> Result<(), CallError> {
-    let c = &cl.controller;
-    let (st, v) = c.get_real(&req.record_fine);
-    call(st, cl.accept, "fmi2GetReal", c)?;
+    let n = out.fine.len();
     out.fine.push(t);
-    out.fine.extend_from_slice(&v);
-    Ok(())
+    append_reals(&cl.controller, &req.record_fine, cl.accept, &mut out.fine).inspect_err(|_| out.fine.truncate(n))
 }
 
 /// Loads both unzipped FMUs of a request.
