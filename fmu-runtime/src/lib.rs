@@ -21,6 +21,7 @@ pub mod substeps;
 pub mod uri;
 pub mod vars;
 pub mod xml;
+pub mod xml3;
 
 pub use instance::{EventInfo, Instance, Interface, Mode, Status, state};
 pub use logging::Logger;
@@ -87,6 +88,9 @@ pub trait Model: Sized + Send + Clone + 'static {
     /// The units the variables may use, for `UnitDefinitions` (only those used are written,
     /// in this order). Default: the SI catalogue [`vars::UNITS`].
     const UNITS: &'static [UnitDef] = vars::UNITS;
+    /// The terminals of the FMI 3.0 editions (`terminalsAndIcons.xml`), by FMI 3.0 variable
+    /// names ([`vars::variables3`]). Default: none.
+    const TERMINALS: &'static [Terminal] = &[];
 
     // ---- Model Exchange: called only if `INFO.model_exchange` is `Some` ----------------
     //

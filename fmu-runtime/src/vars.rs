@@ -578,3 +578,145 @@ pub fn array_at<const K: usize>(values: &[f64], start: usize) -> [f64; K] {
     a.copy_from_slice(&values[start..start + K]);
     a
 }
+
+// ---- FMI 3.0: arrays and terminals -----------------------------------------------------
+
+/// One variable of the FMI 3.0 editions: a scalar of the table, or an array made of the
+/// consecutive table entries `base[1]`, ..., `base[n]` (or `der(base[1])`, ...: the array
+/// `der(base)`). Derived from the table, never declared: the FMI 2.0 scalars and the
+/// FMI 3.0 arrays are the same variables.
+///
+/// The FMI 3.0 value reference of a variable is the table index (the FMI 2.0 value
+/// reference) of its first element, so it names the whole array, every value reference
+/// is unique, and a scalar keeps its FMI 2.0 value reference.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable3 {
+    /// `q` for `q[1]`..`q[4]`, `der(q)` for `der(q[1])`..; the table name for a scalar.
+    pub name: String,
+    /// The FMI 3.0 value reference: the table index of the first element.
+    pub vr: u32,
+    /// The number of elements (1 for a scalar).
+    pub len: usize,
+    /// Whether the variable is an array (`<Dimension>`), even one of one element.
+    pub is_array: bool,
+}
+
+impl Variable3 {
+    /// The table indices of its elements.
+    pub fn elements(&self) -> std::ops::Range<usize> {
+        self.vr as usize..self.vr as usize + self.len
+    }
+}
+
+/// `("q", 1)` for `q[1]`, `("der(q)", 2)` for `der(q[2])`; `None` for a scalar name.
+pub fn array_element(name: &str) -> Option<(String, usize)> {
+    let (inner, wrap) = match name.strip_prefix("der(").and_then(|s| s.strip_suffix(')')) {
+        Some(inner) => (inner, true),
+        None => (name, false),
+    };
+    let open = inner.rfind('[')?;
+    let index: usize = inner.strip_suffix(']')?[open + 1..].parse().ok()?;
+    let base = &inner[..open];
+    if base.is_empty() || index == 0 {
+        return None;
+    }
+    Some((if wrap { format!("der({base})") } else { base.to_string() }, index))
+}
+
+/// The FMI 3.0 variables of a table, in table order (see [`Variable3`]).
+pub fn variables3(vars: &[Variable]) -> Vec<Variable3> {
+    let mut out: Vec<Variable3> = Vec::new();
+    for (i, v) in vars.iter().enumerate() {
+        match array_element(v.name) {
+            Some((base, k)) => match out.last_mut() {
+                Some(last) if last.is_array && last.name == base && last.vr as usize + last.len == i && k == last.len + 1 => {
+                    last.len += 1
+                }
+                _ => out.push(Variable3 { name: base, vr: i as u32, len: 1, is_array: true }),
+            },
+            None => out.push(Variable3 { name: v.name.to_string(), vr: i as u32, len: 1, is_array: false }),
+        }
+    }
+    out
+}
+
+/// For every table index, the position in [`variables3`] of the variable it belongs to.
+pub fn owners3(vars3: &[Variable3], n: usize) -> Vec<usize> {
+    let mut owner = vec![0; n];
+    for (j, v) in vars3.iter().enumerate() {
+        for i in v.elements() {
+            owner[i] = j;
+        }
+    }
+    owner
+}
+
+/// The rules the FMI 3.0 arrays must follow (empty when they do): the elements of one array
+/// are numbered 1..n without a gap, no array name is used twice, and the elements agree in
+/// everything an FMI 3.0 variable declares once (type, causality, variability, initial,
+/// unit, display unit, min, max, nominal, and the state of a derivative). Per-element
+/// `start` values and descriptions are allowed: the emitter lists the starts and joins the
+/// descriptions.
+pub fn check_arrays(vars: &[Variable]) -> Vec<String> {
+    let mut problems = Vec::new();
+    let vars3 = variables3(vars);
+    for (j, a) in vars3.iter().enumerate() {
+        if vars3[..j].iter().any(|b| b.name == a.name) {
+            problems.push(format!("{}: a second FMI 3.0 variable of this name (its elements are not consecutive 1..n)", a.name));
+        }
+        if !a.is_array {
+            continue;
+        }
+        let first = &vars[a.vr as usize];
+        if array_element(first.name).map(|(_, k)| k) != Some(1) {
+            problems.push(format!("{}: the array starts at {}, not at element 1", a.name, first.name));
+        }
+        for e in &vars[a.elements()] {
+            let agrees = e.ty == first.ty
+                && e.causality == first.causality
+                && e.variability == first.variability
+                && e.initial == first.initial
+                && e.unit == first.unit
+                && e.display_unit == first.display_unit
+                && e.min == first.min
+                && e.max == first.max
+                && e.nominal == first.nominal
+                && e.derivative_of.map(|s| array_element(s).map(|(b, _)| b))
+                    == first.derivative_of.map(|s| array_element(s).map(|(b, _)| b));
+            if !agrees {
+                problems.push(format!(
+                    "{}: element {} differs from {} in an attribute an FMI 3.0 array declares once",
+                    a.name, e.name, first.name
+                ));
+            }
+        }
+    }
+    problems
+}
+
+/// The kind of a terminal member (`variableKind` of `fmiTerminalsAndIcons`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MemberKind {
+    Signal,
+}
+
+/// One member of a [`Terminal`]: an FMI 3.0 variable (an array or a scalar, by its FMI 3.0
+/// name) under the name the matching rule compares.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TerminalMember {
+    pub variable: &'static str,
+    pub member: &'static str,
+    pub kind: MemberKind,
+}
+
+/// A terminal of `terminalsAndIcons/terminalsAndIcons.xml`: a named group of variables that
+/// connects as one to the terminal of the same `kind` of another FMU (matching rule `bus`:
+/// members of the same `memberName` are connected, whatever their order).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Terminal {
+    pub name: &'static str,
+    /// `terminalKind`: the same string on both ends of a connection.
+    pub kind: &'static str,
+    pub description: &'static str,
+    pub members: &'static [TerminalMember],
+}

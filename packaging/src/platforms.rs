@@ -35,6 +35,9 @@ pub struct Platform {
     /// Every folder under `binaries/` that gets this library (`darwin64` also goes to
     /// `aarch64-darwin`).
     pub folders: &'static [&'static str],
+    /// The folders under `binaries/` of the FMI 3.0 archives (platform tuples of FMI 3.0
+    /// §2.5.1.1): the same library under the FMI 3.0 names.
+    pub fmi3_folders: &'static [&'static str],
     /// The library file extension inside the archive.
     pub ext: &'static str,
     /// The Rust targets built; more than one are merged into one universal Mach-O.
@@ -64,24 +67,28 @@ pub enum Tool {
 pub const LINUX64: Platform = Platform {
     name: "linux64",
     folders: &["linux64"],
+    fmi3_folders: &["x86_64-linux"],
     ext: "so",
     targets: &[Target { cargo_target: "x86_64-unknown-linux-gnu.2.17", tool: Tool::ZigBuild, ext: "so" }],
 };
 pub const WIN64: Platform = Platform {
     name: "win64",
     folders: &["win64"],
+    fmi3_folders: &["x86_64-windows"],
     ext: "dll",
     targets: &[Target { cargo_target: "x86_64-pc-windows-gnu", tool: Tool::Cargo, ext: "dll" }],
 };
 pub const WIN32: Platform = Platform {
     name: "win32",
     folders: &["win32"],
+    fmi3_folders: &["x86-windows"],
     ext: "dll",
     targets: &[Target { cargo_target: "i686-pc-windows-gnu", tool: Tool::Cargo, ext: "dll" }],
 };
 pub const DARWIN64: Platform = Platform {
     name: "darwin64",
     folders: &["darwin64", "aarch64-darwin"],
+    fmi3_folders: &["x86_64-darwin", "aarch64-darwin"],
     ext: "dylib",
     targets: &[
         Target { cargo_target: "x86_64-apple-darwin", tool: Tool::ZigBuild, ext: "dylib" },
