@@ -1,7 +1,7 @@
 //! The controller as an FMI model: the glue between the variable table and [`crate::law`].
 
 use fmu_runtime::Model;
-use fmu_runtime::vars::{DefaultExperiment, ModelInfo, Variable};
+use fmu_runtime::vars::{DefaultExperiment, ModelInfo, Terminal, Variable};
 
 use crate::law::{self, Measured, NS, Params};
 use crate::variables::{self as v, VARIABLES, at};
@@ -112,6 +112,8 @@ impl Model for Controller {
     const INSTANCE_MAGIC: [u8; 8] = *b"AUVCMGFM";
     const STATE_MAGIC: [u8; 8] = *b"AUVCMGST";
 
+    const TERMINALS: &'static [Terminal] = v::TERMINALS;
+
     fn variables() -> &'static [Variable] {
         &VARIABLES
     }
@@ -183,6 +185,12 @@ mod tests {
     #[test]
     fn table_is_sound() {
         assert_eq!(check_table(&VARIABLES), Vec::<String>::new());
+    }
+
+    #[test]
+    fn fmi3_arrays_and_terminals_are_sound() {
+        assert_eq!(fmu_runtime::xml3::check_table3(&VARIABLES), Vec::<String>::new());
+        assert_eq!(fmu_runtime::xml3::check_terminals(&VARIABLES, v::TERMINALS), Vec::<String>::new());
     }
 
     #[test]

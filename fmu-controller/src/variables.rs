@@ -2,7 +2,10 @@
 //! its start values and its value references (index constants looked up by name at
 //! compile time).
 
-use fmu_runtime::vars::{VarType, Variability::Fixed, Variability::Tunable, Variable, index_of, numbered};
+use fmu_runtime::vars::{
+    MemberKind, Terminal, TerminalMember, VarType, Variability::Fixed, Variability::Tunable, Variable, index_of,
+    numbered,
+};
 
 use crate::law::defaults::{self as d, NOMINAL_SCALE as S, preset_a as a};
 
@@ -249,6 +252,31 @@ pub static VARIABLES: [Variable; N] = numbered::<N>(RAW);
 pub const fn at(name: &str) -> usize {
     index_of(RAW, name)
 }
+
+// ---- terminals of the FMI 3.0 edition (terminalsAndIcons.xml), by FMI 3.0 variable name ----
+
+/// A member of a terminal under its variable's own name (matching rule `bus`).
+const fn signal(name: &'static str) -> TerminalMember {
+    TerminalMember { variable: name, member: name, kind: MemberKind::Signal }
+}
+
+/// The controller's terminals: the measured plant states it reads, the gimbal-rate command
+/// it writes.
+pub const TERMINALS: &[Terminal] = &[
+    Terminal {
+        name: "measurement",
+        kind: "org.auvcmg.measurement",
+        description: "The measured plant states: attitude quaternion q, body velocities nu1 and nu2, gimbal \
+                      angles delta (inputs)",
+        members: &[signal("q"), signal("nu1"), signal("nu2"), signal("delta")],
+    },
+    Terminal {
+        name: "command",
+        kind: "org.auvcmg.command",
+        description: "The gimbal-rate command delta_dot_cmd for the CMG cluster (output)",
+        members: &[signal("delta_dot_cmd")],
+    },
+];
 
 pub const IN_Q: usize = at("q[1]");
 pub const IN_NU1: usize = at("nu1[1]");

@@ -28,6 +28,7 @@ pub use model::Plant;
 // Unmangled `fmi2*` symbols only in the packaged cdylib (feature `export-symbols`, see
 // Cargo.toml); as an rlib the functions keep Rust names: `fmi2_exports::fmi2DoStep`.
 fmu_runtime::export_fmi2!(Plant, unmangled_if = feature = "export-symbols");
+fmu_runtime::export_fmi3!(Plant, unmangled_if = feature = "export-symbols");
 
 /// HTML fragment for `documentation/index.html`: equations, conventions, known limits.
 pub const DOC_HTML: &str = include_str!("../doc.html");

@@ -1,7 +1,7 @@
 //! The plant as an FMI model: the glue between the variable table and [`crate::physics`].
 
 use fmu_runtime::Model;
-use fmu_runtime::vars::{DefaultExperiment, ModelExchangeInfo, ModelInfo, Variable};
+use fmu_runtime::vars::{DefaultExperiment, ModelExchangeInfo, ModelInfo, Terminal, Variable};
 
 use crate::physics::{self, Inputs, NX, Params};
 use crate::variables::{self as v, VARIABLES};
@@ -181,6 +181,8 @@ impl Model for Plant {
     const INSTANCE_MAGIC: [u8; 8] = *b"AUVCMGFM";
     const STATE_MAGIC: [u8; 8] = *b"AUVCMGST";
 
+    const TERMINALS: &'static [Terminal] = v::TERMINALS;
+
     const STATE_OUTPUTS: &'static [(usize, usize, usize)] = &[
         (v::ETA1, physics::I_POS, 3),
         (v::Q, physics::I_QUAT, 4),
@@ -314,6 +316,12 @@ mod tests {
     #[test]
     fn table_is_sound() {
         assert_eq!(check_table(&VARIABLES), Vec::<String>::new());
+    }
+
+    #[test]
+    fn fmi3_arrays_and_terminals_are_sound() {
+        assert_eq!(fmu_runtime::xml3::check_table3(&VARIABLES), Vec::<String>::new());
+        assert_eq!(fmu_runtime::xml3::check_terminals(&VARIABLES, v::TERMINALS), Vec::<String>::new());
     }
 
     #[test]

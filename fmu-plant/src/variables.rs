@@ -2,7 +2,9 @@
 //! start values and its value references. The index constants below are looked up by
 //! name at compile time, so the model code cannot drift from the table.
 
-use fmu_runtime::vars::{Variability::Fixed, Variability::Tunable, Variable, index_of, numbered};
+use fmu_runtime::vars::{
+    MemberKind, Terminal, TerminalMember, Variability::Fixed, Variability::Tunable, Variable, index_of, numbered,
+};
 
 use crate::physics::{DEFAULT_DEAD_ZONE, DEFAULT_EFFECTIVENESS, DEFAULT_J0, DEFAULT_RATE_MAX, DEFAULT_STUCK};
 
@@ -458,6 +460,37 @@ pub const DER: usize = at("der(eta1[1])");
 pub const DEAD_ZONE: usize = at("dead_zone");
 pub const EFFECTIVENESS: usize = at("effectiveness[1]");
 pub const STUCK: usize = at("stuck[1]");
+
+// ---- terminals of the FMI 3.0 edition (terminalsAndIcons.xml), by FMI 3.0 variable name ----
+
+/// A member of a terminal under its variable's own name: the plant's and the controller's
+/// terminals connect member by member through these names (matching rule `bus`).
+const fn signal(name: &'static str) -> TerminalMember {
+    TerminalMember { variable: name, member: name, kind: MemberKind::Signal }
+}
+
+/// `terminalKind` of the measurement bus: plant outputs to controller inputs.
+pub const MEASUREMENT_KIND: &str = "org.auvcmg.measurement";
+/// `terminalKind` of the command bus: controller outputs to plant inputs.
+pub const COMMAND_KIND: &str = "org.auvcmg.command";
+
+/// The plant's terminals: the measured states it gives the controller, the gimbal-rate
+/// command it takes (the wiring of the closed loop, ARCHITECTURE.md).
+pub const TERMINALS: &[Terminal] = &[
+    Terminal {
+        name: "measurement",
+        kind: MEASUREMENT_KIND,
+        description: "The measured states for the attitude controller: attitude quaternion q, body velocities \
+                      nu1 and nu2, gimbal angles delta (outputs)",
+        members: &[signal("q"), signal("nu1"), signal("nu2"), signal("delta")],
+    },
+    Terminal {
+        name: "command",
+        kind: COMMAND_KIND,
+        description: "The gimbal-rate command delta_dot_cmd from the attitude controller (input)",
+        members: &[signal("delta_dot_cmd")],
+    },
+];
 
 pub use fmu_runtime::vars::ParameterSet;
 

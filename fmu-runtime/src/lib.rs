@@ -1,13 +1,16 @@
-//! The FMI 2.0 layer (Co-Simulation and Model Exchange) shared by this project's FMUs.
+//! The FMI 2.0 and FMI 3.0 layer (Co-Simulation and Model Exchange) shared by this
+//! project's FMUs.
 //!
 //! A model crate implements [`Model`] (its equations and its variable table) and calls
-//! [`export_fmi2!`] once; this crate supplies everything else: the C ABI with panic
+//! [`export_fmi2!`] and [`export_fmi3!`] once each (one library serves both standards); this
+//! crate supplies everything else: the C ABI with panic
 //! catching and pointer checks ([`ffi`], the only module with `unsafe`), the state machine
 //! with its table of allowed states per function ([`instance`]), logging through the
 //! host's callback ([`logging`]), variable access by value reference, the resource URI
 //! parser ([`uri`]), the rule that cuts a communication step into internal steps
-//! ([`substeps`]) and the `modelDescription.xml` emitter with the GUID derived from it
-//! ([`xml`]).
+//! ([`substeps`]) and the `modelDescription.xml` emitters with the GUID and the
+//! instantiation token derived from them ([`xml`] for FMI 2.0, [`xml3`] for FMI 3.0, whose
+//! arrays are derived from the same table: [`vars::variables3`]).
 //!
 //! There is no process-global mutable state: everything lives in the boxed instance that
 //! `fmi2Instantiate` returns.

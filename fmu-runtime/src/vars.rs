@@ -629,7 +629,9 @@ pub fn variables3(vars: &[Variable]) -> Vec<Variable3> {
     for (i, v) in vars.iter().enumerate() {
         match array_element(v.name) {
             Some((base, k)) => match out.last_mut() {
-                Some(last) if last.is_array && last.name == base && last.vr as usize + last.len == i && k == last.len + 1 => {
+                Some(last)
+                    if last.is_array && last.name == base && last.vr as usize + last.len == i && k == last.len + 1 =>
+                {
                     last.len += 1
                 }
                 _ => out.push(Variable3 { name: base, vr: i as u32, len: 1, is_array: true }),
@@ -662,7 +664,10 @@ pub fn check_arrays(vars: &[Variable]) -> Vec<String> {
     let vars3 = variables3(vars);
     for (j, a) in vars3.iter().enumerate() {
         if vars3[..j].iter().any(|b| b.name == a.name) {
-            problems.push(format!("{}: a second FMI 3.0 variable of this name (its elements are not consecutive 1..n)", a.name));
+            problems.push(format!(
+                "{}: a second FMI 3.0 variable of this name (its elements are not consecutive 1..n)",
+                a.name
+            ));
         }
         if !a.is_array {
             continue;

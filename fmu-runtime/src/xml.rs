@@ -6,6 +6,10 @@
 //! `modelDescription/` can be compared byte for byte, and the GUID (a hash of the
 //! description) changes exactly when the description changes.
 //!
+//! The pieces both versions write the same way (units, log categories, default experiment,
+//! number formatting, escaping, the element writer, the dependency lists, the token hash)
+//! are shared with the FMI 3.0 emitter [`crate::xml3`].
+//!
 //! Rules applied (FMI 2.0.4, §2.2 and the `fmi2ModelDescription.xsd` annotations):
 //! - child elements in schema order: `ModelExchange` (for a model that declares it),
 //!   `CoSimulation`, `UnitDefinitions`, `LogCategories`, `DefaultExperiment`,
@@ -59,7 +63,7 @@ pub const GENERATION_DATE: &str = "2026-12-13T00:00:00Z";
 pub const GENERATION_TOOL: &str = concat!("auv-cmg-fmu ", env!("CARGO_PKG_VERSION"), " (fmu-runtime)");
 
 /// The `guid` attribute written while the GUID itself is computed.
-const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
+pub(crate) const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
 
 /// The `modelDescription.xml` of a model, with its GUID.
 pub fn model_description<M: Model>() -> String {
@@ -93,7 +97,14 @@ pub fn model_description_with(info: &ModelInfo, vars: &[Variable], units: &[Unit
 
 /// [`guid`] from the model's data and its unit table.
 pub fn guid_with(info: &ModelInfo, vars: &[Variable], units: &[UnitDef]) -> String {
-    let digest = Sha256::digest(render(info, vars, units, GUID_PLACEHOLDER).as_bytes());
+    token_of(&render(info, vars, units, GUID_PLACEHOLDER))
+}
+
+/// `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}` from the first 16 bytes of the SHA-256 of
+/// `text`: the GUID (FMI 2.0) and the instantiation token (FMI 3.0) of a description
+/// rendered with a placeholder.
+pub(crate) fn token_of(text: &str) -> String {
+    let digest = Sha256::digest(text.as_bytes());
     let mut s = String::with_capacity(38);
     s.push('{');
     for (i, b) in digest[..16].iter().enumerate() {
@@ -254,12 +265,12 @@ pub fn escape_attr(s: &str) -> String {
 }
 
 /// An element being written: `<name a="v" ...` and then `/>` or `>`.
-struct Tag<'a> {
+pub(crate) struct Tag<'a> {
     out: &'a mut String,
 }
 
 impl<'a> Tag<'a> {
-    fn open(out: &'a mut String, indent: usize, name: &str) -> Self {
+    pub(crate) fn open(out: &'a mut String, indent: usize, name: &str) -> Self {
         for _ in 0..indent {
             out.push_str("  ");
         }
@@ -268,7 +279,7 @@ impl<'a> Tag<'a> {
         Tag { out }
     }
 
-    fn attr(self, name: &str, value: &str) -> Self {
+    pub(crate) fn attr(self, name: &str, value: &str) -> Self {
         self.out.push(' ');
         self.out.push_str(name);
         self.out.push_str("=\"");
@@ -278,33 +289,33 @@ impl<'a> Tag<'a> {
     }
 
     /// The attribute only when `value` is not empty.
-    fn attr_nonempty(self, name: &str, value: &str) -> Self {
+    pub(crate) fn attr_nonempty(self, name: &str, value: &str) -> Self {
         if value.is_empty() { self } else { self.attr(name, value) }
     }
 
-    fn attr_opt(self, name: &str, value: Option<String>) -> Self {
+    pub(crate) fn attr_opt(self, name: &str, value: Option<String>) -> Self {
         match value {
             Some(v) => self.attr(name, &v),
             None => self,
         }
     }
 
-    fn attr_bool(self, name: &str, value: bool) -> Self {
+    pub(crate) fn attr_bool(self, name: &str, value: bool) -> Self {
         self.attr(name, if value { "true" } else { "false" })
     }
 
     /// `/>` and a newline.
-    fn close(self) {
+    pub(crate) fn close(self) {
         self.out.push_str("/>\n");
     }
 
     /// `>` and a newline: children follow, then [`end`].
-    fn children(self) {
+    pub(crate) fn children(self) {
         self.out.push_str(">\n");
     }
 }
 
-fn end(out: &mut String, indent: usize, name: &str) {
+pub(crate) fn end(out: &mut String, indent: usize, name: &str) {
     for _ in 0..indent {
         out.push_str("  ");
     }
@@ -313,8 +324,18 @@ fn end(out: &mut String, indent: usize, name: &str) {
     out.push_str(">\n");
 }
 
-fn format_integer(x: f64) -> String {
+/// An Integer value (the table stores it as an exact `f64`).
+pub(crate) fn format_integer(x: f64) -> String {
     format!("{}", x as i64)
+}
+
+/// A value of type `ty` as the model description writes it (`start`, `min`, `max`).
+pub(crate) fn format_value(ty: VarType, x: f64) -> String {
+    match ty {
+        VarType::Real => format_real(x),
+        VarType::Integer => format_integer(x),
+        VarType::Boolean => if x != 0.0 { "true" } else { "false" }.to_owned(),
+    }
 }
 
 /// Base-unit attribute names in the order of [`UnitDef::base`].
@@ -338,29 +359,40 @@ fn write_unit(out: &mut String, u: &UnitDef) {
     end(out, 2, "Unit");
 }
 
-/// One `Unknown` of `Outputs` or `Derivatives`: `dependencies` when known, and
-/// `dependenciesKind` (all `dependent`) when that list is not empty.
-fn write_unknown(out: &mut String, index: usize, deps: Option<Vec<usize>>) {
-    let mut tag = Tag::open(out, 3, "Unknown").attr("index", &index.to_string());
+/// One element of `ModelStructure` (FMI 2.0 `<Unknown index=..>`, FMI 3.0
+/// `<Output valueReference=..>`, ...) named by `key` in attribute `key_attr`:
+/// `dependencies` when known (`None`: no attribute, "depends on all Knowns"), and, with
+/// `with_kind`, `dependenciesKind` (all `dependent`) when that list is not empty.
+pub(crate) fn write_unknown_as(
+    out: &mut String,
+    indent: usize,
+    element: &str,
+    key_attr: &str,
+    key: usize,
+    deps: Option<&[usize]>,
+    with_kind: bool,
+) {
+    let mut tag = Tag::open(out, indent, element).attr(key_attr, &key.to_string());
     if let Some(deps) = deps {
         let list: Vec<String> = deps.iter().map(usize::to_string).collect();
         tag = tag.attr("dependencies", &list.join(" "));
-        if !deps.is_empty() {
+        if with_kind && !deps.is_empty() {
             tag = tag.attr("dependenciesKind", &vec!["dependent"; deps.len()].join(" "));
         }
     }
     tag.close();
 }
 
-/// Renders the whole model description with the given `guid`.
-fn render(info: &ModelInfo, vars: &[Variable], units: &[UnitDef], guid: &str) -> String {
-    let mut out = String::with_capacity(1024 + 400 * vars.len());
-    out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    Tag::open(&mut out, 0, "fmiModelDescription")
-        .attr("fmiVersion", "2.0")
-        .attr("modelName", info.model_identifier)
-        .attr("guid", guid)
-        .attr_nonempty("description", info.description)
+/// One `Unknown` of `Outputs` or `Derivatives`: `dependencies` when known, and
+/// `dependenciesKind` (all `dependent`) when that list is not empty.
+fn write_unknown(out: &mut String, index: usize, deps: Option<Vec<usize>>) {
+    write_unknown_as(out, 3, "Unknown", "index", index, deps.as_deref(), true);
+}
+
+/// The attributes of `fmiModelDescription` after the GUID or instantiation token, the
+/// same in both versions: `description` to `variableNamingConvention`.
+pub(crate) fn header_attrs<'a>(tag: Tag<'a>, info: &ModelInfo) -> Tag<'a> {
+    tag.attr_nonempty("description", info.description)
         .attr_nonempty("author", info.author)
         .attr_nonempty("version", info.version)
         .attr_nonempty("copyright", info.copyright)
@@ -368,6 +400,64 @@ fn render(info: &ModelInfo, vars: &[Variable], units: &[UnitDef], guid: &str) ->
         .attr("generationTool", GENERATION_TOOL)
         .attr("generationDateAndTime", GENERATION_DATE)
         .attr("variableNamingConvention", "structured")
+}
+
+/// `UnitDefinitions` (the same syntax in FMI 2.0 and 3.0): the units of `units` that a Real
+/// variable of `vars` or a name of `extra` uses, in the order of `units`, then any unknown
+/// unit name (reported by `check_table`) declared bare so that it is at least declared.
+/// Nothing when no unit is used.
+pub(crate) fn write_unit_definitions(out: &mut String, vars: &[Variable], units: &[UnitDef], extra: &[&str]) {
+    let used: Vec<&str> =
+        vars.iter().filter(|v| v.ty == VarType::Real).filter_map(|v| v.unit).chain(extra.iter().copied()).collect();
+    let mut unknown_units: Vec<&str> = Vec::new();
+    for u in &used {
+        if !units.iter().any(|d| d.name == *u) && !unknown_units.contains(u) {
+            unknown_units.push(u);
+        }
+    }
+    if !used.is_empty() {
+        Tag::open(out, 1, "UnitDefinitions").children();
+        for u in units.iter().filter(|d| used.contains(&d.name)) {
+            write_unit(out, u);
+        }
+        for u in unknown_units {
+            Tag::open(out, 2, "Unit").attr("name", u).close();
+        }
+        end(out, 1, "UnitDefinitions");
+    }
+}
+
+/// `LogCategories` ([`LOG_CATEGORIES`], the same in both versions).
+pub(crate) fn write_log_categories(out: &mut String) {
+    if !LOG_CATEGORIES.is_empty() {
+        Tag::open(out, 1, "LogCategories").children();
+        for c in LOG_CATEGORIES {
+            Tag::open(out, 2, "Category").attr("name", c.name).attr_nonempty("description", c.description).close();
+        }
+        end(out, 1, "LogCategories");
+    }
+}
+
+/// `DefaultExperiment` (the same in both versions).
+pub(crate) fn write_default_experiment(out: &mut String, info: &ModelInfo) {
+    let de = &info.default_experiment;
+    Tag::open(out, 1, "DefaultExperiment")
+        .attr("startTime", &format_real(de.start_time))
+        .attr("stopTime", &format_real(de.stop_time))
+        .attr("tolerance", &format_real(de.tolerance))
+        .attr("stepSize", &format_real(de.step_size))
+        .close();
+}
+
+/// Renders the whole model description with the given `guid`.
+fn render(info: &ModelInfo, vars: &[Variable], units: &[UnitDef], guid: &str) -> String {
+    let mut out = String::with_capacity(1024 + 400 * vars.len());
+    out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let tag = Tag::open(&mut out, 0, "fmiModelDescription")
+        .attr("fmiVersion", "2.0")
+        .attr("modelName", info.model_identifier)
+        .attr("guid", guid);
+    header_attrs(tag, info)
         .attr("numberOfEventIndicators", &info.model_exchange.map_or(0, |me| me.number_of_event_indicators).to_string())
         .children();
 
@@ -401,42 +491,9 @@ fn render(info: &ModelInfo, vars: &[Variable], units: &[UnitDef], guid: &str) ->
         .attr_bool("providesDirectionalDerivative", info.provides_directional_derivative)
         .close();
 
-    // Units: those of the table that a Real variable uses, in table order, then any
-    // unknown unit name (reported by `check_table`) declared bare so that it is at least
-    // declared.
-    let used: Vec<&str> = vars.iter().filter(|v| v.ty == VarType::Real).filter_map(|v| v.unit).collect();
-    let mut unknown_units: Vec<&str> = Vec::new();
-    for u in &used {
-        if !units.iter().any(|d| d.name == *u) && !unknown_units.contains(u) {
-            unknown_units.push(u);
-        }
-    }
-    if !used.is_empty() {
-        Tag::open(&mut out, 1, "UnitDefinitions").children();
-        for u in units.iter().filter(|d| used.contains(&d.name)) {
-            write_unit(&mut out, u);
-        }
-        for u in unknown_units {
-            Tag::open(&mut out, 2, "Unit").attr("name", u).close();
-        }
-        end(&mut out, 1, "UnitDefinitions");
-    }
-
-    if !LOG_CATEGORIES.is_empty() {
-        Tag::open(&mut out, 1, "LogCategories").children();
-        for c in LOG_CATEGORIES {
-            Tag::open(&mut out, 2, "Category").attr("name", c.name).attr_nonempty("description", c.description).close();
-        }
-        end(&mut out, 1, "LogCategories");
-    }
-
-    let de = &info.default_experiment;
-    Tag::open(&mut out, 1, "DefaultExperiment")
-        .attr("startTime", &format_real(de.start_time))
-        .attr("stopTime", &format_real(de.stop_time))
-        .attr("tolerance", &format_real(de.tolerance))
-        .attr("stepSize", &format_real(de.step_size))
-        .close();
+    write_unit_definitions(&mut out, vars, units, &[]);
+    write_log_categories(&mut out);
+    write_default_experiment(&mut out, info);
 
     Tag::open(&mut out, 1, "ModelVariables").children();
     for v in vars {
@@ -500,12 +557,8 @@ fn render(info: &ModelInfo, vars: &[Variable], units: &[UnitDef], guid: &str) ->
         if !initial.is_empty() {
             Tag::open(&mut out, 2, "InitialUnknowns").children();
             for index in initial {
-                let mut tag = Tag::open(&mut out, 3, "Unknown").attr("index", &index.to_string());
-                if let Some(deps) = initial_unknown_dependencies(vars, &vars[index - 1]) {
-                    let list: Vec<String> = deps.iter().map(usize::to_string).collect();
-                    tag = tag.attr("dependencies", &list.join(" "));
-                }
-                tag.close();
+                let deps = initial_unknown_dependencies(vars, &vars[index - 1]);
+                write_unknown_as(&mut out, 3, "Unknown", "index", index, deps.as_deref(), false);
             }
             end(&mut out, 2, "InitialUnknowns");
         }

@@ -7,7 +7,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use super::types::*;
 use crate::Model;
-use crate::instance::{FmuState, Func, Instance, Status, panic_message};
+use crate::instance::{FmuState, Func, Instance, Standard, Status, panic_message};
 
 /// The magic number of a live [`Handle`] of model `M`: [`Model::INSTANCE_MAGIC`] as a
 /// big-endian `u64`.
@@ -81,6 +81,21 @@ pub(super) unsafe fn with_instance<M: Model>(
     f: Func,
     body: impl FnOnce(&mut Instance<M>) -> Status,
 ) -> fmi2Status {
+    // SAFETY: the caller's contract.
+    unsafe { with_instance_of(Standard::Fmi2, c, f, body) }
+}
+
+/// [`with_instance`] for a function of `standard`: an instance created through the other
+/// standard's functions is refused (with a log record naming both).
+///
+/// # Safety
+/// As [`with_instance`].
+pub(super) unsafe fn with_instance_of<M: Model>(
+    standard: Standard,
+    c: fmi2Component,
+    f: Func,
+    body: impl FnOnce(&mut Instance<M>) -> Status,
+) -> fmi2Status {
     if c.is_null() {
         // No instance, so no logger to report through.
         return st(Status::Error);
@@ -93,6 +108,15 @@ pub(super) unsafe fn with_instance<M: Model>(
         return st(Status::Error);
     }
     let inst = &mut handle.inst;
+    if inst.standard() != standard {
+        let name = f.name_in(standard);
+        let msg = match standard {
+            Standard::Fmi2 => "this instance was created by an fmi3Instantiate function: call the fmi3 functions on it",
+            Standard::Fmi3 => "this instance was created by fmi2Instantiate: call the fmi2 functions on it",
+        };
+        let _ = catch_unwind(AssertUnwindSafe(|| inst.refuse_foreign(name, msg)));
+        return st(Status::Error);
+    }
     match catch_unwind(AssertUnwindSafe(|| body(inst))) {
         Ok(s) => st(s),
         Err(payload) => {
@@ -151,7 +175,9 @@ pub(super) unsafe fn state_mut<'a, M: Model>(
         return Err(inst.refuse(
             f,
             &format!(
-                "argument {arg} is NULL (expected a state returned by fmi2GetFMUstate or fmi2DeSerializeFMUstate)"
+                "argument {arg} is NULL (expected a state returned by {} or {})",
+                inst.fname(Func::GetFmuState),
+                inst.fname(Func::DeSerializeFmuState)
             ),
         ));
     }
@@ -167,7 +193,10 @@ pub(super) unsafe fn state_mut<'a, M: Model>(
     match header.magic {
         m if m == state_magic::<M>() => {}
         STATE_FREED => {
-            return Err(inst.refuse(f, &format!("argument {arg} = {s:p} was already freed by fmi2FreeFMUstate")));
+            return Err(inst.refuse(
+                f,
+                &format!("argument {arg} = {s:p} was already freed by {}", inst.fname(Func::FreeFmuState)),
+            ));
         }
         m if m == magic::<M>() => {
             return Err(inst.refuse(f, &format!("argument {arg} = {s:p} is an fmi2Component, not an fmi2FMUstate")));
@@ -185,10 +214,18 @@ pub(super) unsafe fn state_mut<'a, M: Model>(
     if header.guid != guid_field(inst.guid()) {
         let theirs = String::from_utf8_lossy(&header.guid).into_owned();
         let msg = format!(
-            "argument {arg} = {s:p} is a state of another FMU (GUID {theirs}); this is {} with GUID {}",
+            "argument {arg} = {s:p} is a state of another FMU (GUID {theirs}); this is {} with {}{}",
             M::INFO.model_identifier,
+            match inst.standard() {
+                Standard::Fmi2 => "GUID ",
+                Standard::Fmi3 => "instantiationToken ",
+            },
             inst.guid()
         );
+        let msg = match inst.standard() {
+            Standard::Fmi2 => msg,
+            Standard::Fmi3 => msg + " (the states of the FMI 2.0 and FMI 3.0 editions are not interchangeable)",
+        };
         return Err(inst.refuse(f, &msg));
     }
     // SAFETY: the header says this is a live StateBox of the model with this GUID, i.e. of

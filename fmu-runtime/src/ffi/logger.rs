@@ -3,6 +3,7 @@
 use std::ffi::{CStr, CString};
 
 use super::types::*;
+use super::types3::*;
 use crate::instance::Status;
 use crate::logging::{Logger, escape_percent};
 use crate::vars::Category;
@@ -34,5 +35,26 @@ impl Logger for CLogger {
         // is never NULL and declared, and `%` is escaped so the host's vsnprintf reads no
         // variadic arguments.
         unsafe { (self.logger)(self.env, self.name.as_ptr(), status as fmi2Status, cat.as_ptr(), msg.as_ptr()) }
+    }
+}
+
+/// The host's `fmi3LogMessageCallback` with its `instanceEnvironment`. FMI 3.0 messages are
+/// plain strings (no format, so no `%` escaping); interior NULs are replaced.
+pub(super) struct C3Logger {
+    pub(super) logger: unsafe extern "C" fn(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String),
+    pub(super) env: fmi3InstanceEnvironment,
+}
+
+// SAFETY: as for [`CLogger`]: the standard allows an instance to be used from different
+// threads as long as calls are not concurrent.
+unsafe impl Send for C3Logger {}
+
+impl Logger for C3Logger {
+    fn log(&self, status: Status, category: Category, message: &str) {
+        let Ok(msg) = CString::new(message.replace('\0', "\\0")) else { return };
+        let cat = CATEGORY_CSTR[category as usize];
+        // SAFETY: the pointer came from the host's fmi3Instantiate* call; both strings are
+        // valid NUL-terminated strings that outlive the call, the category is declared.
+        unsafe { (self.logger)(self.env, status as fmi3Status, cat.as_ptr(), msg.as_ptr()) }
     }
 }

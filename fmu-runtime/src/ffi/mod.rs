@@ -1,4 +1,4 @@
-//! The FMI 2.0 C ABI: the only module of the project with `unsafe`.
+//! The FMI 2.0 and FMI 3.0 C ABIs: the only module of the project with `unsafe`.
 //!
 //! [`export_fmi2!`](crate::export_fmi2) expands, in a model crate, to every FMI 2.0
 //! function (Co-Simulation, common and Model Exchange symbols) as a thin
@@ -34,20 +34,31 @@
 //!   their magic numbers, `with_instance` with its panic catching, [`quiet_panics`];
 //! - `checks.rs`: the checks of C strings and `(pointer, length)` arrays and their messages;
 //! - `wrappers.rs`: the generic body of every exported function (re-exported here);
-//! - `export.rs`: the [`export_fmi2!`](crate::export_fmi2) macro.
+//! - `export.rs`: the [`export_fmi2!`](crate::export_fmi2) macro;
+//! - `types3.rs`, `wrappers3.rs`, `export3.rs`: the same for FMI 3.0 (its C types, the
+//!   generic bodies of its functions, the [`export_fmi3!`](crate::export_fmi3) macro). The
+//!   FMI 3.0 functions share the handle, the checks, the logger categories and, through the
+//!   FMI 2.0 wrappers' `…_in` forms, the bodies of the functions both standards have; an
+//!   instance remembers the standard it was created through ([`crate::instance::Standard`])
+//!   and refuses the other standard's functions.
 
 #![allow(unsafe_code)]
 #![allow(non_camel_case_types, non_snake_case, non_upper_case_globals)]
 
 mod checks;
 mod export;
+mod export3;
 mod handle;
 mod logger;
 mod types;
+mod types3;
 mod wrappers;
+mod wrappers3;
 
 pub use handle::quiet_panics;
 #[cfg(test)]
 pub(crate) use handle::{component_of, instance_of};
 pub use types::*;
+pub use types3::*;
 pub use wrappers::*;
+pub use wrappers3::*;

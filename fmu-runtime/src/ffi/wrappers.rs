@@ -10,7 +10,7 @@ use super::handle::*;
 use super::logger::CLogger;
 use super::types::*;
 use crate::Model;
-use crate::instance::{Func, Instance, Interface, Status, StatusKind, state};
+use crate::instance::{Func, Instance, Interface, Standard, Status, StatusKind, state};
 use crate::logging::{Logger, NullLogger};
 use crate::vars::Category;
 
@@ -130,13 +130,22 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
         // same pointer is refused as long as the allocator has not reused the memory.
         unsafe {
             (*handle).magic = FREED;
-            (*handle).inst.log(Status::Ok, Category::Events, "fmi2FreeInstance: freed");
+            let inst = &(*handle).inst;
+            inst.log(Status::Ok, Category::Events, &format!("{}: freed", inst.fname(Func::FreeInstance)));
             drop(Box::from_raw(handle));
         }
     }));
 }
 
 // ---- instance functions -----------------------------------------------------------------
+
+/// The C type of an FMU state in `standard`, for messages.
+fn state_type(standard: Standard) -> &'static str {
+    match standard {
+        Standard::Fmi2 => "fmi2FMUstate",
+        Standard::Fmi3 => "fmi3FMUState",
+    }
+}
 
 /// # Safety
 /// `c` as in [`with_instance`]; `categories` is NULL or points to `n` NUL-terminated strings.
@@ -146,10 +155,25 @@ pub unsafe fn set_debug_logging<M: Model>(
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
+    // SAFETY: the same contract.
+    unsafe { set_debug_logging_in::<M>(Standard::Fmi2, c, logging_on != fmi2False, n, categories) }
+}
+
+/// [`set_debug_logging`] for the functions of `standard`.
+///
+/// # Safety
+/// As [`set_debug_logging`].
+pub unsafe fn set_debug_logging_in<M: Model>(
+    standard: Standard,
+    c: fmi2Component,
+    logging_on: bool,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
     const F: Func = Func::SetDebugLogging;
     // SAFETY: see the function's contract.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance_of::<M>(standard, c, F, |inst| {
             let list = array_arg!(inst, F, slice(categories, n), "categories", "fmi2String");
             let mut names: Vec<&str> = Vec::with_capacity(n);
             for (i, &p) in list.iter().enumerate() {
@@ -159,7 +183,7 @@ pub unsafe fn set_debug_logging<M: Model>(
                     Err(e) => return inst.refuse(F, &format!("categories[{i}] is {e}")),
                 }
             }
-            inst.set_debug_logging(logging_on != fmi2False, &names)
+            inst.set_debug_logging(logging_on, &names)
         })
     }
 }
@@ -191,9 +215,18 @@ pub unsafe fn setup_experiment<M: Model>(
 /// # Safety
 /// `c` as in [`with_instance`].
 pub unsafe fn simple<M: Model>(c: fmi2Component, f: Func) -> fmi2Status {
+    // SAFETY: the same contract.
+    unsafe { simple_in::<M>(Standard::Fmi2, c, f) }
+}
+
+/// The function above for the functions of `standard`.
+///
+/// # Safety
+/// As above.
+pub unsafe fn simple_in<M: Model>(standard: Standard, c: fmi2Component, f: Func) -> fmi2Status {
     // SAFETY: see the function's contract.
     unsafe {
-        with_instance::<M>(c, f, |inst| match f {
+        with_instance_of::<M>(standard, c, f, |inst| match f {
             Func::EnterInitializationMode => inst.enter_initialization_mode(),
             Func::ExitInitializationMode => inst.exit_initialization_mode(),
             Func::Terminate => inst.terminate(),
@@ -381,17 +414,26 @@ pub unsafe fn get_other_status<M: Model, T>(
 /// `c` as in [`with_instance`]; `s` is NULL or points to a writable `fmi2FMUstate` that is
 /// NULL or a live state (see [`state_mut`]).
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: the same contract.
+    unsafe { get_fmu_state_in::<M>(Standard::Fmi2, c, s) }
+}
+
+/// The function above for the functions of `standard`.
+///
+/// # Safety
+/// As above.
+pub unsafe fn get_fmu_state_in<M: Model>(standard: Standard, c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
     const F: Func = Func::GetFmuState;
     // SAFETY: see the function's contract.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance_of::<M>(standard, c, F, |inst| {
             if let Err(st) = inst.state_guard(F) {
                 return st;
             }
             let Some(slot) = s.as_mut() else {
                 return inst.refuse(
                     F,
-                    "argument FMUstate (an fmi2FMUstate*) is NULL (expected the address of a variable holding NULL, for a new state, or a state to overwrite)",
+                    &format!("argument FMUstate (an {}*) is NULL (expected the address of a variable holding NULL, for a new state, or a state to overwrite)", state_type(standard)),
                 );
             };
             if slot.is_null() {
@@ -417,10 +459,19 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) ->
 /// # Safety
 /// `c` as in [`with_instance`]; `s` as in [`state_mut`].
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+    // SAFETY: the same contract.
+    unsafe { set_fmu_state_in::<M>(Standard::Fmi2, c, s) }
+}
+
+/// The function above for the functions of `standard`.
+///
+/// # Safety
+/// As above.
+pub unsafe fn set_fmu_state_in<M: Model>(standard: Standard, c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
     const F: Func = Func::SetFmuState;
     // SAFETY: see the function's contract.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance_of::<M>(standard, c, F, |inst| {
             if let Err(st) = inst.state_guard(F) {
                 return st;
             }
@@ -439,17 +490,26 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, s: fmi2FMUstate) -> fmi2
 /// `c` as in [`with_instance`]; `s` is NULL or points to a writable `fmi2FMUstate` that is
 /// NULL or a live state (see [`state_mut`]), invalid afterwards.
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: the same contract.
+    unsafe { free_fmu_state_in::<M>(Standard::Fmi2, c, s) }
+}
+
+/// The function above for the functions of `standard`.
+///
+/// # Safety
+/// As above.
+pub unsafe fn free_fmu_state_in<M: Model>(standard: Standard, c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
     const F: Func = Func::FreeFmuState;
     // SAFETY: see the function's contract.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance_of::<M>(standard, c, F, |inst| {
             if let Err(st) = inst.state_guard(F) {
                 return st;
             }
             let Some(slot) = s.as_mut() else {
                 return inst.refuse(
                     F,
-                    "argument FMUstate (an fmi2FMUstate*) is NULL (expected the address of the variable holding the state to free)",
+                    &format!("argument FMUstate (an {}*) is NULL (expected the address of the variable holding the state to free)", state_type(standard)),
                 );
             };
             if slot.is_null() {
@@ -477,10 +537,24 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -
 /// # Safety
 /// `c` as in [`with_instance`]; `s` as in [`state_mut`]; `size` NULL or writable.
 pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    // SAFETY: the same contract.
+    unsafe { serialized_fmu_state_size_in::<M>(Standard::Fmi2, c, s, size) }
+}
+
+/// The function above for the functions of `standard`.
+///
+/// # Safety
+/// As above.
+pub unsafe fn serialized_fmu_state_size_in<M: Model>(
+    standard: Standard,
+    c: fmi2Component,
+    s: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     const F: Func = Func::SerializedFmuStateSize;
     // SAFETY: see the function's contract.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance_of::<M>(standard, c, F, |inst| {
             if let Err(st) = inst.state_guard(F) {
                 return st;
             }
@@ -511,10 +585,25 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     buffer: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
+    // SAFETY: the same contract.
+    unsafe { serialize_fmu_state_in::<M>(Standard::Fmi2, c, s, buffer, size) }
+}
+
+/// The function above for the functions of `standard`.
+///
+/// # Safety
+/// As above.
+pub unsafe fn serialize_fmu_state_in<M: Model>(
+    standard: Standard,
+    c: fmi2Component,
+    s: fmi2FMUstate,
+    buffer: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     const F: Func = Func::SerializeFmuState;
     // SAFETY: see the function's contract.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance_of::<M>(standard, c, F, |inst| {
             if let Err(st) = inst.state_guard(F) {
                 return st;
             }
@@ -549,10 +638,25 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     s: *mut fmi2FMUstate,
 ) -> fmi2Status {
+    // SAFETY: the same contract.
+    unsafe { deserialize_fmu_state_in::<M>(Standard::Fmi2, c, buffer, size, s) }
+}
+
+/// The function above for the functions of `standard`.
+///
+/// # Safety
+/// As above.
+pub unsafe fn deserialize_fmu_state_in<M: Model>(
+    standard: Standard,
+    c: fmi2Component,
+    buffer: *const fmi2Byte,
+    size: usize,
+    s: *mut fmi2FMUstate,
+) -> fmi2Status {
     const F: Func = Func::DeSerializeFmuState;
     // SAFETY: see the function's contract.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance_of::<M>(standard, c, F, |inst| {
             if let Err(st) = inst.state_guard(F) {
                 return st;
             }
@@ -575,7 +679,10 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
             let Some(slot) = s.as_mut() else {
                 return inst.refuse(
                     F,
-                    "argument FMUstate (an fmi2FMUstate*) is NULL (expected the address of a variable to receive the state)",
+                    &format!(
+                        "argument FMUstate (an {}*) is NULL (expected the address of a variable to receive the state)",
+                        state_type(standard)
+                    ),
                 );
             };
             let target = if slot.is_null() {
@@ -605,8 +712,17 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 /// # Safety
 /// `c` as in [`with_instance`].
 pub unsafe fn unsupported<M: Model>(c: fmi2Component, f: Func, why: &str) -> fmi2Status {
+    // SAFETY: the same contract.
+    unsafe { unsupported_in::<M>(Standard::Fmi2, c, f, why) }
+}
+
+/// The function above for the functions of `standard`.
+///
+/// # Safety
+/// As above.
+pub unsafe fn unsupported_in<M: Model>(standard: Standard, c: fmi2Component, f: Func, why: &str) -> fmi2Status {
     // SAFETY: see the function's contract.
-    unsafe { with_instance::<M>(c, f, |inst| inst.unsupported(f, why)) }
+    unsafe { with_instance_of::<M>(standard, c, f, |inst| inst.unsupported(f, why)) }
 }
 
 // ---- Model Exchange ----------------------------------------------------------------------
@@ -679,8 +795,17 @@ pub unsafe fn completed_integrator_step<M: Model>(
 /// # Safety
 /// `c` as in [`with_instance`].
 pub unsafe fn set_time<M: Model>(c: fmi2Component, t: fmi2Real) -> fmi2Status {
+    // SAFETY: the same contract.
+    unsafe { set_time_in::<M>(Standard::Fmi2, c, t) }
+}
+
+/// The function above for the functions of `standard`.
+///
+/// # Safety
+/// As above.
+pub unsafe fn set_time_in<M: Model>(standard: Standard, c: fmi2Component, t: fmi2Real) -> fmi2Status {
     // SAFETY: see the function's contract.
-    unsafe { with_instance::<M>(c, Func::SetTime, |inst| inst.set_time(t)) }
+    unsafe { with_instance_of::<M>(standard, c, Func::SetTime, |inst| inst.set_time(t)) }
 }
 
 /// `fmi2SetContinuousStates`.
@@ -688,10 +813,24 @@ pub unsafe fn set_time<M: Model>(c: fmi2Component, t: fmi2Real) -> fmi2Status {
 /// # Safety
 /// `c` as in [`with_instance`]; `x` NULL or `nx` readable values.
 pub unsafe fn set_continuous_states<M: Model>(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
+    // SAFETY: the same contract.
+    unsafe { set_continuous_states_in::<M>(Standard::Fmi2, c, x, nx) }
+}
+
+/// The function above for the functions of `standard`.
+///
+/// # Safety
+/// As above.
+pub unsafe fn set_continuous_states_in<M: Model>(
+    standard: Standard,
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
     const F: Func = Func::SetContinuousStates;
     // SAFETY: see the function's contract.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance_of::<M>(standard, c, F, |inst| {
             if let Err(s) = inst.call_guard(F) {
                 return s;
             }
@@ -707,9 +846,24 @@ pub unsafe fn set_continuous_states<M: Model>(c: fmi2Component, x: *const fmi2Re
 /// # Safety
 /// `c` as in [`with_instance`]; `out` NULL or `n` writable values.
 pub unsafe fn get_real_vector<M: Model>(c: fmi2Component, f: Func, out: *mut fmi2Real, n: usize) -> fmi2Status {
+    // SAFETY: the same contract.
+    unsafe { get_real_vector_in::<M>(Standard::Fmi2, c, f, out, n) }
+}
+
+/// The function above for the functions of `standard`.
+///
+/// # Safety
+/// As above.
+pub unsafe fn get_real_vector_in<M: Model>(
+    standard: Standard,
+    c: fmi2Component,
+    f: Func,
+    out: *mut fmi2Real,
+    n: usize,
+) -> fmi2Status {
     // SAFETY: see the function's contract.
     unsafe {
-        with_instance::<M>(c, f, |inst| {
+        with_instance_of::<M>(standard, c, f, |inst| {
             if let Err(s) = inst.call_guard(f) {
                 return s;
             }

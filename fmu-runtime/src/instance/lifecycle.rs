@@ -16,8 +16,28 @@ impl<M: Model> Instance<M> {
         logger: Box<dyn Logger>,
         logging_on: bool,
     ) -> Option<Self> {
+        Self::instantiate_as(Standard::Fmi2, name, interface, guid, resource_location, logger, logging_on)
+    }
+
+    /// [`Instance::instantiate`] through the functions of `standard`: for FMI 3.0 the
+    /// token is the `instantiationToken` of the FMI 3.0 model description and
+    /// `resource_location` the `resourcePath` (a path, not a URI).
+    pub fn instantiate_as(
+        standard: Standard,
+        name: &str,
+        interface: Interface,
+        guid: &str,
+        resource_location: Option<&str>,
+        logger: Box<dyn Logger>,
+        logging_on: bool,
+    ) -> Option<Self> {
         let mut inst = Instance {
             name: name.to_string(),
+            standard,
+            fmi3: match standard {
+                Standard::Fmi2 => None,
+                Standard::Fmi3 => Some(Box::new(values3::Layout3::of::<M>())),
+            },
             interface,
             layout: model_exchange::Layout::of::<M>(interface),
             logger,
@@ -35,42 +55,71 @@ impl<M: Model> Instance<M> {
             time: 0.0,
             last_successful_time: 0.0,
             resource_dir: None,
-            guid: crate::xml::guid::<M>(),
+            guid: match standard {
+                Standard::Fmi2 => crate::xml::guid::<M>(),
+                Standard::Fmi3 => crate::xml3::instantiation_token::<M>(),
+            },
         };
-        const F: &str = "fmi2Instantiate";
+        let (f, token_arg, res_arg) = match (standard, interface) {
+            (Standard::Fmi2, _) => ("fmi2Instantiate", "fmuGUID", "fmuResourceLocation"),
+            (Standard::Fmi3, Interface::ModelExchange) => {
+                ("fmi3InstantiateModelExchange", "instantiationToken", "resourcePath")
+            }
+            (Standard::Fmi3, Interface::CoSimulation) => {
+                ("fmi3InstantiateCoSimulation", "instantiationToken", "resourcePath")
+            }
+        };
         if interface == Interface::ModelExchange && M::INFO.model_exchange.is_none() {
-            inst.log_error(&format!(
-                "{F}: fmuType = fmi2ModelExchange is not supported; {} is a Co-Simulation FMU (expected fmuType = fmi2CoSimulation)",
-                M::INFO.model_identifier
-            ));
+            let msg = match standard {
+                Standard::Fmi2 => format!(
+                    "{f}: fmuType = fmi2ModelExchange is not supported; {} is a Co-Simulation FMU (expected fmuType = fmi2CoSimulation)",
+                    M::INFO.model_identifier
+                ),
+                Standard::Fmi3 => format!(
+                    "{f}: {} is a Co-Simulation FMU, its model description declares no ModelExchange (use fmi3InstantiateCoSimulation)",
+                    M::INFO.model_identifier
+                ),
+            };
+            inst.log_error(&msg);
             return None;
         }
         let expected = &inst.guid;
         if guid != expected {
+            let what = match standard {
+                Standard::Fmi2 => "GUID",
+                Standard::Fmi3 => "instantiationToken",
+            };
             inst.log_error(&format!(
-                "{F}: fmuGUID = \"{guid}\" does not match the GUID of this binary \"{expected}\" (was the FMU rebuilt and an old unpacked copy used?)"
+                "{f}: {token_arg} = \"{guid}\" does not match the {what} of this binary \"{expected}\" (was the FMU rebuilt and an old unpacked copy used?)"
             ));
             return None;
         }
-        match resource_location {
+        let resource = match (standard, resource_location) {
+            (Standard::Fmi3, Some(path)) => Some(Ok(std::path::PathBuf::from(path))),
+            (_, Some(loc)) => Some(crate::uri::resource_path(loc)),
+            (_, None) => None,
+        };
+        match resource {
             None => inst.log(
                 Status::Ok,
                 Category::Events,
-                &format!("{F}: no fmuResourceLocation given (this FMU reads no resources)"),
+                &format!("{f}: no {res_arg} given (this FMU reads no resources)"),
             ),
-            Some(loc) => match crate::uri::resource_path(loc) {
-                Ok(p) => inst.resource_dir = Some(p),
-                Err(e) => inst.log(
-                    Status::Warning,
-                    Category::Warning,
-                    &format!("{F}: {e}; ignored, because this FMU reads no resources"),
-                ),
-            },
+            Some(Ok(p)) => inst.resource_dir = Some(p),
+            Some(Err(e)) => inst.log(
+                Status::Warning,
+                Category::Warning,
+                &format!("{f}: {e}; ignored, because this FMU reads no resources"),
+            ),
         }
         inst.log(
             Status::Ok,
             Category::Events,
-            &format!("{F}: instance \"{name}\" of {} created for {}", M::INFO.model_identifier, interface.name()),
+            &format!(
+                "{f}: instance \"{name}\" of {} created for {}",
+                M::INFO.model_identifier,
+                interface.name_in(standard)
+            ),
         );
         Some(inst)
     }
@@ -84,6 +133,16 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// The C name of `f` in the standard this instance was created through.
+    pub fn fname(&self, f: Func) -> &'static str {
+        f.name_in(self.standard)
+    }
+
+    /// The standard this instance was created through.
+    pub fn standard(&self) -> Standard {
+        self.standard
+    }
+
     pub(super) fn log_error(&self, message: &str) {
         self.log(Status::Error, Category::Error, message);
     }
@@ -95,7 +154,7 @@ impl<M: Model> Instance<M> {
 
     /// Logs a refusal, moves to the Error state (unless Fatal) and returns `fmi2Error`.
     pub(super) fn fail(&mut self, f: Func, message: &str) -> Status {
-        self.log_error(&format!("{}: {message}", f.name()));
+        self.log_error(&format!("{}: {message}", self.fname(f)));
         if self.mode != Mode::Fatal {
             self.mode = Mode::Error;
         }
@@ -117,14 +176,18 @@ impl<M: Model> Instance<M> {
         let msg = match f.interface() {
             Some(i) if other_interface && self.mode != Mode::Fatal => format!(
                 "a function of {} only; this instance of {} was instantiated as {}",
-                i.name(),
+                i.name_in(self.standard),
                 M::INFO.model_identifier,
-                self.interface.name()
+                self.interface.name_in(self.standard)
             ),
-            _ => format!("not allowed in state {} (allowed in: {})", self.mode.name(), f.allowed_names()),
+            _ => format!(
+                "not allowed in state {} (allowed in: {})",
+                self.mode.name_in(self.standard),
+                f.allowed_names(self.standard)
+            ),
         };
         if self.mode == Mode::Fatal {
-            self.log_error(&format!("{}: {msg}; the instance can only be freed", f.name()));
+            self.log_error(&format!("{}: {msg}; the instance can only be freed", self.fname(f)));
             return Err(Status::Error);
         }
         Err(self.fail(f, &msg))
@@ -136,7 +199,7 @@ impl<M: Model> Instance<M> {
         self.log(
             Status::Fatal,
             Category::Error,
-            &format!("{}: internal error ({what}); the instance is unusable and can only be freed", f.name()),
+            &format!("{}: internal error ({what}); the instance is unusable and can only be freed", self.fname(f)),
         );
     }
 
@@ -183,18 +246,30 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.guard(F) {
             return s;
         }
+        self.apply_experiment(F, tolerance, start_time, stop_time)
+    }
+
+    /// The checks and the effect of `fmi2SetupExperiment` (in FMI 3.0 part of
+    /// `fmi3EnterInitializationMode`), after the guard.
+    pub(super) fn apply_experiment(
+        &mut self,
+        f: Func,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Status {
         if !start_time.is_finite() {
-            return self.fail(F, &format!("startTime = {start_time} is not finite"));
+            return self.fail(f, &format!("startTime = {start_time} is not finite"));
         }
         if let Some(stop) = stop_time
             && !(stop.is_finite() && stop >= start_time)
         {
-            return self.fail(F, &format!("stopTime = {stop} must be finite and >= startTime = {start_time}"));
+            return self.fail(f, &format!("stopTime = {stop} must be finite and >= startTime = {start_time}"));
         }
         if let Some(tol) = tolerance
             && !(tol.is_finite() && tol > 0.0)
         {
-            return self.fail(F, &format!("tolerance = {tol} must be finite and > 0"));
+            return self.fail(f, &format!("tolerance = {tol} must be finite and > 0"));
         }
         self.start_time = start_time;
         self.stop_time = stop_time;
@@ -207,7 +282,8 @@ impl<M: Model> Instance<M> {
                 Status::Ok,
                 Category::Calls,
                 &format!(
-                    "fmi2SetupExperiment: startTime = {start_time}, stopTime = {stop_time:?}, tolerance = {tolerance:?} (fixed-step integrators: the tolerance is not used)"
+                    "{}: startTime = {start_time}, stopTime = {stop_time:?}, tolerance = {tolerance:?} (fixed-step integrators: the tolerance is not used)",
+                    self.fname(f)
                 ),
             );
         }
@@ -221,7 +297,11 @@ impl<M: Model> Instance<M> {
         self.mode = Mode::InitializationMode;
         self.outputs_stale = true;
         self.state_outputs_stale = true;
-        self.log(Status::Ok, Category::Events, "fmi2EnterInitializationMode: entered Initialization Mode");
+        self.log(
+            Status::Ok,
+            Category::Events,
+            &format!("{}: entered Initialization Mode", self.fname(Func::EnterInitializationMode)),
+        );
         Status::Ok
     }
 
@@ -259,7 +339,7 @@ impl<M: Model> Instance<M> {
             Interface::CoSimulation => Mode::StepComplete,
             Interface::ModelExchange => Mode::EventMode,
         };
-        self.log(Status::Ok, Category::Events, &format!("{}: initialized at t = {}", F.name(), self.time));
+        self.log(Status::Ok, Category::Events, &format!("{}: initialized at t = {}", self.fname(F), self.time));
         Status::Ok
     }
 
@@ -268,7 +348,11 @@ impl<M: Model> Instance<M> {
             return s;
         }
         self.mode = Mode::Terminated;
-        self.log(Status::Ok, Category::Events, &format!("fmi2Terminate: terminated at t = {}", self.time));
+        self.log(
+            Status::Ok,
+            Category::Events,
+            &format!("{}: terminated at t = {}", self.fname(Func::Terminate), self.time),
+        );
         Status::Ok
     }
 
@@ -290,7 +374,11 @@ impl<M: Model> Instance<M> {
         self.time = 0.0;
         self.last_successful_time = 0.0;
         self.mode = Mode::Instantiated;
-        self.log(Status::Ok, Category::Events, "fmi2Reset: back to Instantiated with the start values");
+        self.log(
+            Status::Ok,
+            Category::Events,
+            &format!("{}: back to Instantiated with the start values", self.fname(Func::Reset)),
+        );
         Status::Ok
     }
 }

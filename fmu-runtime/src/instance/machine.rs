@@ -17,6 +17,61 @@ impl Interface {
             Interface::CoSimulation => "fmi2CoSimulation",
         }
     }
+
+    /// The interface's name in the messages of an instance of `standard`.
+    pub fn name_in(self, standard: Standard) -> &'static str {
+        match (standard, self) {
+            (Standard::Fmi2, i) => i.name(),
+            (Standard::Fmi3, Interface::ModelExchange) => "Model Exchange (fmi3InstantiateModelExchange)",
+            (Standard::Fmi3, Interface::CoSimulation) => "Co-Simulation (fmi3InstantiateCoSimulation)",
+        }
+    }
+}
+
+/// The version of the standard an instance was created through (`fmi2Instantiate` or an
+/// `fmi3Instantiate…`): the same state machine and the same model, with the function names
+/// of that version in every message and the value references of that version
+/// ([`crate::vars::variables3`] for FMI 3.0).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Standard {
+    Fmi2,
+    Fmi3,
+}
+
+/// The FMI 3.0 types this project's FMUs have no variable of (their getters and setters
+/// exist, as FMI 3.0 requires, and accept only empty requests).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum OtherType {
+    Float32,
+    Int8,
+    UInt8,
+    Int16,
+    UInt16,
+    UInt32,
+    Int64,
+    UInt64,
+    String,
+    Binary,
+    Clock,
+}
+
+impl OtherType {
+    /// The type's name in FMI 3.0.
+    pub fn name(self) -> &'static str {
+        match self {
+            OtherType::Float32 => "Float32",
+            OtherType::Int8 => "Int8",
+            OtherType::UInt8 => "UInt8",
+            OtherType::Int16 => "Int16",
+            OtherType::UInt16 => "UInt16",
+            OtherType::UInt32 => "UInt32",
+            OtherType::Int64 => "Int64",
+            OtherType::UInt64 => "UInt64",
+            OtherType::String => "String",
+            OtherType::Binary => "Binary",
+            OtherType::Clock => "Clock",
+        }
+    }
 }
 
 /// The states of the FMI 2.0 state machines this implementation can be in. `StepComplete`
@@ -51,6 +106,15 @@ impl Mode {
             Mode::Fatal => "Fatal",
             Mode::EventMode => "EventMode",
             Mode::ContinuousTimeMode => "ContinuousTimeMode",
+        }
+    }
+
+    /// The name in the messages of an instance of `standard` (FMI 3.0 calls the state after
+    /// initialization of Co-Simulation Step Mode).
+    pub fn name_in(self, standard: Standard) -> &'static str {
+        match (standard, self) {
+            (Standard::Fmi3, Mode::StepComplete) => "StepMode",
+            _ => self.name(),
         }
     }
 
@@ -124,6 +188,23 @@ pub enum Func {
     GetEventIndicators,
     GetContinuousStates,
     GetNominalsOfContinuousStates,
+    // ---- FMI 3.0 only ----
+    /// `fmi3Get<type>` of a type without variables here.
+    GetOther(OtherType),
+    /// `fmi3Set<type>` of a type without variables here.
+    SetOther(OtherType),
+    GetNumberOfVariableDependencies,
+    GetVariableDependencies,
+    GetAdjointDerivative,
+    EnterConfigurationMode,
+    ExitConfigurationMode,
+    /// The clock functions (`fmi3GetIntervalDecimal` and the rest): no clocks here.
+    Clocks(&'static str),
+    EvaluateDiscreteStates,
+    EnterStepMode,
+    ActivateModelPartition,
+    GetNumberOfContinuousStates,
+    GetNumberOfEventIndicators,
 }
 
 impl Func {
@@ -171,6 +252,99 @@ impl Func {
             Func::GetEventIndicators => "fmi2GetEventIndicators",
             Func::GetContinuousStates => "fmi2GetContinuousStates",
             Func::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
+            _ => self.name3(),
+        }
+    }
+
+    /// The C name in FMI 3.0 (the function of FMI 3.0 that does what this one does; for the
+    /// FMI 2.0-only functions their FMI 2.0 name).
+    pub fn name3(self) -> &'static str {
+        match self {
+            Func::SetDebugLogging => "fmi3SetDebugLogging",
+            Func::FreeInstance => "fmi3FreeInstance",
+            Func::SetupExperiment | Func::EnterInitializationMode => "fmi3EnterInitializationMode",
+            Func::ExitInitializationMode => "fmi3ExitInitializationMode",
+            Func::Terminate => "fmi3Terminate",
+            Func::Reset => "fmi3Reset",
+            Func::GetReal => "fmi3GetFloat64",
+            Func::GetInteger => "fmi3GetInt32",
+            Func::GetBoolean => "fmi3GetBoolean",
+            Func::GetString => "fmi3GetString",
+            Func::SetReal => "fmi3SetFloat64",
+            Func::SetInteger => "fmi3SetInt32",
+            Func::SetBoolean => "fmi3SetBoolean",
+            Func::SetString => "fmi3SetString",
+            Func::GetFmuState => "fmi3GetFMUState",
+            Func::SetFmuState => "fmi3SetFMUState",
+            Func::FreeFmuState => "fmi3FreeFMUState",
+            Func::SerializedFmuStateSize => "fmi3SerializedFMUStateSize",
+            Func::SerializeFmuState => "fmi3SerializeFMUState",
+            Func::DeSerializeFmuState => "fmi3DeserializeFMUState",
+            Func::GetDirectionalDerivative => "fmi3GetDirectionalDerivative",
+            Func::GetRealOutputDerivatives => "fmi3GetOutputDerivatives",
+            Func::DoStep => "fmi3DoStep",
+            Func::EnterEventMode => "fmi3EnterEventMode",
+            Func::NewDiscreteStates => "fmi3UpdateDiscreteStates",
+            Func::EnterContinuousTimeMode => "fmi3EnterContinuousTimeMode",
+            Func::CompletedIntegratorStep => "fmi3CompletedIntegratorStep",
+            Func::SetTime => "fmi3SetTime",
+            Func::SetContinuousStates => "fmi3SetContinuousStates",
+            Func::GetDerivatives => "fmi3GetContinuousStateDerivatives",
+            Func::GetEventIndicators => "fmi3GetEventIndicators",
+            Func::GetContinuousStates => "fmi3GetContinuousStates",
+            Func::GetNominalsOfContinuousStates => "fmi3GetNominalsOfContinuousStates",
+            Func::GetOther(t) => match t {
+                OtherType::Float32 => "fmi3GetFloat32",
+                OtherType::Int8 => "fmi3GetInt8",
+                OtherType::UInt8 => "fmi3GetUInt8",
+                OtherType::Int16 => "fmi3GetInt16",
+                OtherType::UInt16 => "fmi3GetUInt16",
+                OtherType::UInt32 => "fmi3GetUInt32",
+                OtherType::Int64 => "fmi3GetInt64",
+                OtherType::UInt64 => "fmi3GetUInt64",
+                OtherType::String => "fmi3GetString",
+                OtherType::Binary => "fmi3GetBinary",
+                OtherType::Clock => "fmi3GetClock",
+            },
+            Func::SetOther(t) => match t {
+                OtherType::Float32 => "fmi3SetFloat32",
+                OtherType::Int8 => "fmi3SetInt8",
+                OtherType::UInt8 => "fmi3SetUInt8",
+                OtherType::Int16 => "fmi3SetInt16",
+                OtherType::UInt16 => "fmi3SetUInt16",
+                OtherType::UInt32 => "fmi3SetUInt32",
+                OtherType::Int64 => "fmi3SetInt64",
+                OtherType::UInt64 => "fmi3SetUInt64",
+                OtherType::String => "fmi3SetString",
+                OtherType::Binary => "fmi3SetBinary",
+                OtherType::Clock => "fmi3SetClock",
+            },
+            Func::GetNumberOfVariableDependencies => "fmi3GetNumberOfVariableDependencies",
+            Func::GetVariableDependencies => "fmi3GetVariableDependencies",
+            Func::GetAdjointDerivative => "fmi3GetAdjointDerivative",
+            Func::EnterConfigurationMode => "fmi3EnterConfigurationMode",
+            Func::ExitConfigurationMode => "fmi3ExitConfigurationMode",
+            Func::Clocks(name) => name,
+            Func::EvaluateDiscreteStates => "fmi3EvaluateDiscreteStates",
+            Func::EnterStepMode => "fmi3EnterStepMode",
+            Func::ActivateModelPartition => "fmi3ActivateModelPartition",
+            Func::GetNumberOfContinuousStates => "fmi3GetNumberOfContinuousStates",
+            Func::GetNumberOfEventIndicators => "fmi3GetNumberOfEventIndicators",
+            Func::SetRealInputDerivatives
+            | Func::CancelStep
+            | Func::GetStatus
+            | Func::GetRealStatus
+            | Func::GetIntegerStatus
+            | Func::GetBooleanStatus
+            | Func::GetStringStatus => self.name(),
+        }
+    }
+
+    /// The C name in the standard `standard`.
+    pub fn name_in(self, standard: Standard) -> &'static str {
+        match standard {
+            Standard::Fmi2 => self.name(),
+            Standard::Fmi3 => self.name3(),
         }
     }
 
@@ -195,7 +369,10 @@ impl Func {
             | Func::GetDerivatives
             | Func::GetEventIndicators
             | Func::GetContinuousStates
-            | Func::GetNominalsOfContinuousStates => Some(Interface::ModelExchange),
+            | Func::GetNominalsOfContinuousStates
+            | Func::GetNumberOfContinuousStates
+            | Func::GetNumberOfEventIndicators => Some(Interface::ModelExchange),
+            Func::EnterStepMode => Some(Interface::CoSimulation),
             _ => None,
         }
     }
@@ -249,11 +426,28 @@ impl Func {
             Func::GetEventIndicators | Func::GetContinuousStates => INIT | EVENT | CT | TERM | ERR,
             Func::GetDerivatives => EVENT | CT | TERM | ERR,
             Func::GetNominalsOfContinuousStates => INST | EVENT | CT | TERM | ERR,
+            // FMI 3.0: the getters and setters of the types without variables are allowed
+            // where those of Float64 are (and refuse any non-empty request).
+            Func::GetOther(_) => Func::GetReal.allowed(),
+            Func::SetOther(_) => Func::SetReal.allowed(),
+            Func::GetNumberOfVariableDependencies | Func::GetVariableDependencies => ANY_BUT_FATAL,
+            // No structural parameters, no clocks, no event mode in Co-Simulation, no
+            // Scheduled Execution, no adjoint derivatives: allowed nowhere (FMI 3.0 ties each
+            // to a capability this FMU does not declare).
+            Func::GetAdjointDerivative
+            | Func::EnterConfigurationMode
+            | Func::ExitConfigurationMode
+            | Func::Clocks(_)
+            | Func::EvaluateDiscreteStates
+            | Func::EnterStepMode
+            | Func::ActivateModelPartition => 0,
+            Func::GetNumberOfContinuousStates | Func::GetNumberOfEventIndicators => ANY_BUT_FATAL,
         }
     }
 
-    pub(super) fn allowed_names(self) -> String {
-        let names: Vec<&str> = Mode::ALL.iter().filter(|m| self.allowed() & m.bit() != 0).map(|m| m.name()).collect();
+    pub(super) fn allowed_names(self, standard: Standard) -> String {
+        let names: Vec<&str> =
+            Mode::ALL.iter().filter(|m| self.allowed() & m.bit() != 0).map(|m| m.name_in(standard)).collect();
         if names.is_empty() { "no state".to_string() } else { names.join(", ") }
     }
 }

@@ -1,4 +1,6 @@
-//! One FMU instance: the FMI 2.0 state machines of Co-Simulation and Model Exchange,
+//! One FMU instance: the state machines of Co-Simulation and Model Exchange (one for FMI
+//! 2.0 and FMI 3.0: the same states, FMI 3.0's Step Mode being FMI 2.0's stepComplete; the
+//! function names in messages are those of the standard the instance was created through),
 //! variable access, stepping and the model equations, in safe Rust. The C ABI in [`crate::ffi`] converts pointers and delegates
 //! here.
 //!
@@ -22,6 +24,8 @@
 //! - `values.rs`: get/set by value reference and the lazy outputs;
 //! - `step.rs`: `fmi2DoStep`;
 //! - `model_exchange.rs`: the Model Exchange functions and `fmi2GetDirectionalDerivative`;
+//! - `values3.rs`: the FMI 3.0 side: value references of arrays, `time` and `z`, the
+//!   variable dependencies, `fmi3EnterInitializationMode` and `fmi3DoStep`;
 //! - `save_restore.rs`: the instance's side of the FMU state functions;
 //! - `fmu_state.rs`: [`FmuState`] and its serialized form (public as [`state`]);
 //! - `status.rs`: [`StatusKind`] and the status functions;
@@ -35,7 +39,7 @@ use crate::vars::Variable;
 
 pub use crate::logging::Status;
 pub use fmu_state::FmuState;
-pub use machine::{Func, Interface, Mode};
+pub use machine::{Func, Interface, Mode, OtherType, Standard};
 pub use model_exchange::EventInfo;
 pub use status::StatusKind;
 
@@ -51,10 +55,16 @@ mod save_restore;
 mod status;
 mod step;
 mod values;
+mod values3;
 
 /// One instance of model `M`.
 pub struct Instance<M: Model> {
     name: String,
+    /// The standard of the functions that created the instance (their names in messages,
+    /// their value references).
+    standard: Standard,
+    /// FMI 3.0: the value references of the arrays and scalars (`None` for FMI 2.0).
+    fmi3: Option<Box<values3::Layout3>>,
     /// The interface `fmi2Instantiate` asked for.
     interface: Interface,
     /// Model Exchange: the value references of the continuous states and of their

@@ -70,7 +70,11 @@ impl<M: Model> Instance<M> {
             self.log(
                 Status::Discard,
                 Category::Warning,
-                &format!("{}: {message}; fmi2Discard: retry with a smaller step", f.name()),
+                &format!(
+                    "{}: {message}; {}: retry with a smaller step",
+                    self.fname(f),
+                    if self.standard == Standard::Fmi2 { "fmi2Discard" } else { "fmi3Discard" }
+                ),
             );
             return Status::Discard;
         }
@@ -87,6 +91,11 @@ impl<M: Model> Instance<M> {
             return Err(self.fail(f, "providesDirectionalDerivative is false"));
         }
         Ok(())
+    }
+
+    /// The number of event indicators (0 for a Co-Simulation instance).
+    pub fn number_of_event_indicators(&self) -> usize {
+        self.layout.indicators
     }
 
     /// The number of continuous states (0 for a Co-Simulation instance).
@@ -115,7 +124,11 @@ impl<M: Model> Instance<M> {
         }
         self.mode = Mode::EventMode;
         if self.logs_calls() {
-            self.log(Status::Ok, Category::Events, &format!("fmi2EnterEventMode: at t = {}", self.time));
+            self.log(
+                Status::Ok,
+                Category::Events,
+                &format!("{}: at t = {}", self.fname(Func::EnterEventMode), self.time),
+            );
         }
         Status::Ok
     }
@@ -140,7 +153,7 @@ impl<M: Model> Instance<M> {
                 self.log(
                     Status::Ok,
                     Category::Events,
-                    &format!("{}: discrete states changed at t = {}", F.name(), self.time),
+                    &format!("{}: discrete states changed at t = {}", self.fname(F), self.time),
                 );
             }
         }

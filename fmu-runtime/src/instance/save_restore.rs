@@ -48,7 +48,12 @@ impl<M: Model> Instance<M> {
 
     pub(super) fn log_saved(&self, f: Func) {
         if self.logs_events() {
-            let msg = format!("{}: saved the state at t = {} in state {}", f.name(), self.time, self.mode.name());
+            let msg = format!(
+                "{}: saved the state at t = {} in state {}",
+                self.fname(f),
+                self.time,
+                self.mode.name_in(self.standard)
+            );
             self.log(Status::Ok, Category::Events, &msg);
         }
     }
@@ -106,9 +111,9 @@ impl<M: Model> Instance<M> {
                 F,
                 &format!(
                     "the state was saved in state {} by an instance of {}; this instance is {}",
-                    s.mode.name(),
-                    i.name(),
-                    self.interface.name()
+                    s.mode.name_in(self.standard),
+                    i.name_in(self.standard),
+                    self.interface.name_in(self.standard)
                 ),
             );
         }
@@ -130,14 +135,19 @@ impl<M: Model> Instance<M> {
                 Category::Warning,
                 &format!(
                     "{}: restored a state that was saved in the Error state (t = {}); the instance is in the Error state again. Restore a state saved in a non-erroneous state to continue the run, or call fmi2Reset",
-                    F.name(),
+                    self.fname(F),
                     s.time
                 ),
             );
             return Status::Warning;
         }
         if self.logs_events() {
-            let msg = format!("{}: restored the state saved at t = {} in state {}", F.name(), s.time, s.mode.name());
+            let msg = format!(
+                "{}: restored the state saved at t = {} in state {}",
+                self.fname(F),
+                s.time,
+                s.mode.name_in(self.standard)
+            );
             self.log(Status::Ok, Category::Events, &msg);
         }
         Status::Ok
@@ -150,7 +160,7 @@ impl<M: Model> Instance<M> {
             return st;
         }
         if self.logs_events() {
-            self.log(Status::Ok, Category::Events, "fmi2FreeFMUstate: freed a state");
+            self.log(Status::Ok, Category::Events, &format!("{}: freed a state", self.fname(Func::FreeFmuState)));
         }
         Status::Ok
     }
@@ -190,15 +200,16 @@ impl<M: Model> Instance<M> {
             return self.fail(
                 F,
                 &format!(
-                    "argument size = {} is too small: the serialized state needs {need} bytes (as returned by fmi2SerializedFMUstateSize)",
-                    out.len()
+                    "argument size = {} is too small: the serialized state needs {need} bytes (as returned by {})",
+                    out.len(),
+                    self.fname(Func::SerializedFmuStateSize)
                 ),
             );
         }
         match state::serialize(s, &self.guid, out) {
             Ok(n) => {
                 if self.logs_events() {
-                    let msg = format!("{}: serialized the state at t = {} into {n} bytes", F.name(), s.time);
+                    let msg = format!("{}: serialized the state at t = {} into {n} bytes", self.fname(F), s.time);
                     self.log(Status::Ok, Category::Events, &msg);
                 }
                 Status::Ok
@@ -218,9 +229,9 @@ impl<M: Model> Instance<M> {
                 if self.logs_events() {
                     let msg = format!(
                         "{}: read a state at t = {} in state {} from {} bytes",
-                        F.name(),
+                        self.fname(F),
                         s.time,
-                        s.mode.name(),
+                        s.mode.name_in(self.standard),
                         bytes.len()
                     );
                     self.log(Status::Ok, Category::Events, &msg);

@@ -88,8 +88,8 @@ impl<M: Model> Instance<M> {
         };
         let msg = format!(
             "{}: status kind {name} is not available: {why}; fmi2Discard, nothing written, the instance stays in state {}",
-            f.name(),
-            self.mode.name()
+            self.fname(f),
+            self.mode.name_in(self.standard)
         );
         self.log(Status::Discard, Category::Warning, &msg);
         Status::Discard
@@ -97,7 +97,10 @@ impl<M: Model> Instance<M> {
 
     /// Refuses a function for a capability the model description declares false.
     pub fn unsupported(&mut self, f: Func, why: &str) -> Status {
-        if let Err(s) = self.guard(f) {
+        // An FMI 3.0 function allowed in no state here (one of a capability this FMU does not
+        // declare) is refused with that reason rather than with the empty list of states.
+        let nowhere = self.standard == Standard::Fmi3 && f.allowed() == 0 && self.mode != Mode::Fatal;
+        if !nowhere && let Err(s) = self.guard(f) {
             return s;
         }
         self.fail(f, why)

@@ -165,17 +165,18 @@ impl<M: Model> Instance<M> {
             ));
         }
         if when & self.mode.bit() == 0 {
+            let exit = self.fname(Func::ExitInitializationMode);
             let only = if when & (EVENT | STEP) == 0 {
-                "only before fmi2ExitInitializationMode"
+                format!("only before {exit}")
             } else {
-                "in Model Exchange only in Event Mode or before fmi2ExitInitializationMode"
+                format!("in Model Exchange only in Event Mode or before {exit}")
             };
             return Err(format!(
                 "{} ({} {}) cannot be set in state {} ({only})",
                 v.name,
                 v.variability.as_str(),
                 v.causality.as_str(),
-                self.mode.name()
+                self.mode.name_in(self.standard)
             ));
         }
         if !value.is_finite() {
@@ -228,7 +229,7 @@ impl<M: Model> Instance<M> {
                 .enumerate()
                 .map(|(i, &vr)| format!("{} = {}", M::variables()[vr as usize].name, get(i)))
                 .collect();
-            self.log(Status::Ok, Category::Calls, &format!("{}: {}", f.name(), list.join(", ")));
+            self.log(Status::Ok, Category::Calls, &format!("{}: {}", self.fname(f), list.join(", ")));
         }
         Status::Ok
     }
