@@ -69,11 +69,14 @@ impl Workspace {
 }
 
 /// The FMI 2.0 platform folder of the host and the file extension of its shared
-/// libraries, e.g. `("linux64", "so")`.
+/// libraries, e.g. `("linux64", "so")` (`aarch64-linux` on 64-bit ARM Linux, see
+/// [`crate::platforms`]).
 pub fn host_platform() -> Result<(&'static str, &'static str), String> {
     match (std::env::consts::OS, std::env::consts::ARCH) {
         ("linux", "x86_64") => Ok(("linux64", "so")),
         ("linux", "x86") => Ok(("linux32", "so")),
+        // Not an FMI 2.0 name: the FMI 3.0 one, as packaging's `aarch64-linux` platform.
+        ("linux", "aarch64") => Ok(("aarch64-linux", "so")),
         ("windows", "x86_64") => Ok(("win64", "dll")),
         ("windows", "x86") => Ok(("win32", "dll")),
         // FMI 2 says darwin64 is x86_64; FMPy and FMI.jl also load it on arm64.

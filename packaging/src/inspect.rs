@@ -1,12 +1,13 @@
 //! What a built library is, read from its bytes with the `object` crate (no tool of the
 //! target platform needed), and the rules each platform's library must follow:
 //!
-//! - the file format and architecture of the platform (ELF x86-64, PE32+ x86-64, PE32
-//!   i386, a universal Mach-O with exactly an x86_64 and an arm64 slice);
-//! - the exports: the `fmi2*` functions and nothing else ([`crate::symbols`]), on 32-bit
-//!   Windows with their plain cdecl names (`fmi2DoStep`, not `_fmi2DoStep@24`);
-//! - the imports: system libraries only ([`allowed_import`]);
-//! - linux64: no `GLIBC_` symbol version above 2.17;
+//! - the file format and architecture of the platform (ELF x86-64, ELF AArch64, PE32+
+//!   x86-64, PE32 i386, a universal Mach-O with exactly an x86_64 and an arm64 slice);
+//! - the exports: every `fmi2*` and every `fmi3*` function and nothing else
+//!   ([`crate::symbols`]), on 32-bit Windows with their plain cdecl names (`fmi2DoStep`,
+//!   not `_fmi2DoStep@24`);
+//! - the imports: system libraries only ([`allowed_import`], [`linux_allowed_needed`]);
+//! - linux64 and aarch64-linux: no `GLIBC_` symbol version above 2.17;
 //! - darwin64: the install name `@rpath/<ModelIdentifier>.dylib`, and a valid ad-hoc code
 //!   signature on the arm64 slice (arm64 macOS loads nothing else), checked by hashing
 //!   every page up to the CodeDirectory's `codeLimit` ([`verify_code_signature`]).
@@ -18,16 +19,32 @@ use object::read::macho::{FatArch, MachOFatFile32, MachOFile64};
 use object::{Endianness, Object};
 use sha2::{Digest, Sha256};
 
-/// The glibc baseline of `linux64`: no symbol version above it.
+/// The glibc baseline of `linux64` and `aarch64-linux`: no symbol version above it.
 pub const GLIBC_BASELINE: (u32, u32) = (2, 17);
 
 /// What a library imports: the one system library of macOS.
 pub const MACOS_LIBSYSTEM: &str = "/usr/lib/libSystem.B.dylib";
 
-/// The shared libraries a `linux64` library may need: glibc's and the GCC runtime every
-/// Linux has (Rust's std links libgcc_s for unwinding).
+/// The shared libraries a Linux library may need, whatever its architecture: glibc's and
+/// the GCC runtime every Linux has (Rust's std links libgcc_s for unwinding).
 pub const LINUX_ALLOWED_NEEDED: &[&str] =
-    &["libc.so.6", "libm.so.6", "libdl.so.2", "libpthread.so.0", "librt.so.1", "libgcc_s.so.1", "ld-linux-x86-64.so.2"];
+    &["libc.so.6", "libm.so.6", "libdl.so.2", "libpthread.so.0", "librt.so.1", "libgcc_s.so.1"];
+
+/// glibc's dynamic loader of an ELF architecture (as [`Slice::arch`] names it), which a
+/// library may also need: `ld-linux-x86-64.so.2`, `ld-linux-aarch64.so.1`.
+pub fn linux_loader(arch: &str) -> Option<&'static str> {
+    match arch {
+        "x86_64" => Some("ld-linux-x86-64.so.2"),
+        "arm64" => Some("ld-linux-aarch64.so.1"),
+        _ => None,
+    }
+}
+
+/// Whether a Linux library of `arch` may need `needed`: [`LINUX_ALLOWED_NEEDED`] or the
+/// loader of its own architecture ([`linux_loader`]; not another architecture's).
+pub fn linux_allowed_needed(arch: &str, needed: &str) -> bool {
+    LINUX_ALLOWED_NEEDED.contains(&needed) || linux_loader(arch) == Some(needed)
+}
 
 /// The DLLs a Windows library may import (compared case-insensitively): exactly those the
 /// rustc 1.95 windows-gnu builds import, on x86_64 and i686 alike (mingw-w64's libgcc_eh
@@ -236,6 +253,11 @@ fn inspect_macho(slice: &[u8]) -> Result<Slice, String> {
 
 fn inspect_elf(bytes: &[u8]) -> Result<Slice, String> {
     let file = ElfFile64::<Endianness>::parse(bytes).map_err(|e| format!("not a 64-bit ELF: {e}"))?;
+    // `e_machine` (EM_X86_64, EM_AARCH64); the Linux platforms are little-endian (a
+    // big-endian aarch64_be library has EM_AARCH64 too).
+    if !file.is_little_endian() {
+        return Err(format!("big-endian ELF ({:?})", file.architecture()));
+    }
     let arch = match file.architecture() {
         object::Architecture::X86_64 => "x86_64",
         object::Architecture::Aarch64 => "arm64",
@@ -329,6 +351,7 @@ pub fn inspect(bytes: &[u8]) -> Result<Binary, String> {
 pub fn expected_kind(platform: &str) -> Option<(bool, &'static [(&'static str, &'static str)])> {
     match platform {
         "linux64" => Some((false, &[("elf64", "x86_64")])),
+        "aarch64-linux" => Some((false, &[("elf64", "arm64")])),
         "win64" => Some((false, &[("pe32+", "x86_64")])),
         "win32" => Some((false, &[("pe32", "i386")])),
         "darwin64" | "aarch64-darwin" => Some((true, &[("macho64", "x86_64"), ("macho64", "arm64")])),
@@ -342,7 +365,7 @@ pub fn check(platform: &str, bytes: &[u8], spec: &FmuSpec) -> Result<Binary, Str
     check_with(platform, bytes, spec, true)
 }
 
-/// [`check`]; without `glibc_baseline` a linux64 library may need any glibc (the
+/// [`check`]; without `glibc_baseline` a Linux library may need any glibc (the
 /// `--host-only` build links against the host's glibc).
 pub fn check_with(platform: &str, bytes: &[u8], spec: &FmuSpec, glibc_baseline: bool) -> Result<Binary, String> {
     let bin = inspect(bytes)?;
@@ -361,8 +384,7 @@ pub fn check_with(platform: &str, bytes: &[u8], spec: &FmuSpec, glibc_baseline: 
         }
         match s.format.as_str() {
             "elf64" => {
-                let bad: Vec<&String> =
-                    s.imports.iter().filter(|i| !LINUX_ALLOWED_NEEDED.contains(&i.as_str())).collect();
+                let bad: Vec<&String> = s.imports.iter().filter(|i| !linux_allowed_needed(&s.arch, i)).collect();
                 if !bad.is_empty() {
                     problems.push(format!("{tag}: needs non-system libraries {bad:?}"));
                 }

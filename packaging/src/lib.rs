@@ -12,9 +12,17 @@
 //! `docs/CROSS-TOOL.md`). Last, it writes the fmi-cross-check layout of the FMUs with
 //! their reference files to `target/cross-check/fmus/...` (see [`crosscheck`]).
 //!
+//! Beside each FMI 2.0 archive it writes the FMI 3.0 edition of the same FMU,
+//! `target/fmu/fmi3/<ModelIdentifier>.fmu` (same file name, in the folder `fmi3/`): the FMI
+//! 3.0 model description generated from the same table (`fmu_runtime::xml3`), the same
+//! library bytes under the FMI 3.0 platform folders ([`platforms::Platform::fmi3_folders`]),
+//! its documentation page, `terminalsAndIcons/terminalsAndIcons.xml` and the same reference
+//! files.
+//!
 //! `cargo run --release -p packaging -- --update-model-descriptions` also rewrites the
-//! checked-in copies `modelDescription/<ModelIdentifier>.xml`, which a test compares with
-//! the generated descriptions byte for byte.
+//! checked-in copies `modelDescription/<ModelIdentifier>.xml` and
+//! `modelDescription/fmi3/<ModelIdentifier>.xml`, which a test compares with the generated
+//! descriptions byte for byte.
 
 // The leaves: no module of this crate below them.
 pub mod atomic;
@@ -36,7 +44,7 @@ pub use systems::{cases, osp, params};
 
 pub use cargo::Workspace;
 pub use cases::{CASES, CaseSpec};
-pub use spec::{FmuSpec, fmu_specs};
+pub use spec::{Fmi3Spec, FmuSpec, fmu_specs};
 pub use systems::write_systems;
 
 use std::fs;
@@ -44,6 +52,20 @@ use std::path::PathBuf;
 
 /// The command to refresh the checked-in model descriptions.
 pub const UPDATE_COMMAND: &str = "cargo run --release -p packaging -- --update-model-descriptions";
+
+/// The folder of the FMI 3.0 editions: `target/fmu/fmi3/` and `modelDescription/fmi3/`.
+pub const FMI3_DIR: &str = "fmi3";
+
+/// `<target>/fmu/fmi3/<ModelIdentifier>.fmu`: the FMI 3.0 archive of a model.
+pub fn fmu3_path(ws: &Workspace, model_identifier: &str) -> PathBuf {
+    ws.fmu_dir().join(FMI3_DIR).join(format!("{model_identifier}.fmu"))
+}
+
+/// `<root>/modelDescription/fmi3/<ModelIdentifier>.xml`: the checked-in copy of a model's
+/// FMI 3.0 model description.
+pub fn checked_in_model_description3(ws: &Workspace, model_identifier: &str) -> PathBuf {
+    ws.model_description_dir().join(FMI3_DIR).join(format!("{model_identifier}.xml"))
+}
 
 /// Whether the checked-in copy of a model description matches the generated one.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -53,18 +75,34 @@ pub enum CheckedIn {
     Differs(PathBuf),
 }
 
-/// Compares the checked-in copy of `spec`'s model description with the generated one.
-pub fn compare_checked_in(ws: &Workspace, spec: &FmuSpec) -> CheckedIn {
-    let path = ws.checked_in_model_description(spec.model_identifier);
+fn compare_file(path: PathBuf, generated: &str) -> CheckedIn {
     match fs::read(&path) {
-        Ok(bytes) if bytes == (spec.model_description)().as_bytes() => CheckedIn::Matches,
+        Ok(bytes) if bytes == generated.as_bytes() => CheckedIn::Matches,
         Ok(_) => CheckedIn::Differs(path),
         Err(_) => CheckedIn::Missing(path),
     }
 }
 
-/// Rewrites the checked-in copies of the model descriptions of `specs` that differ;
-/// returns the paths written.
+/// Compares the checked-in copy of `spec`'s (FMI 2.0) model description with the generated
+/// one.
+pub fn compare_checked_in(ws: &Workspace, spec: &FmuSpec) -> CheckedIn {
+    compare_file(ws.checked_in_model_description(spec.model_identifier), &(spec.model_description)())
+}
+
+/// Compares the checked-in copy of `spec`'s FMI 3.0 model description with the generated
+/// one; `None` for a spec without an FMI 3.0 edition.
+pub fn compare_checked_in3(ws: &Workspace, spec: &FmuSpec) -> Option<CheckedIn> {
+    let fmi3 = spec.fmi3?;
+    Some(compare_file(checked_in_model_description3(ws, spec.model_identifier), &(fmi3.model_description)()))
+}
+
+/// Every comparison of `spec`'s checked-in model descriptions: FMI 2.0, then FMI 3.0.
+pub fn compare_all_checked_in(ws: &Workspace, spec: &FmuSpec) -> Vec<CheckedIn> {
+    std::iter::once(compare_checked_in(ws, spec)).chain(compare_checked_in3(ws, spec)).collect()
+}
+
+/// Rewrites the checked-in copies of the model descriptions (FMI 2.0 and 3.0) of `specs`
+/// that differ; returns the paths written.
 pub fn update_model_descriptions(ws: &Workspace, specs: &[FmuSpec]) -> Result<Vec<PathBuf>, String> {
     let mut written = Vec::new();
     for spec in specs {
@@ -73,8 +111,24 @@ pub fn update_model_descriptions(ws: &Workspace, specs: &[FmuSpec]) -> Result<Ve
             write_atomically(&path, (spec.model_description)().as_bytes())?;
             written.push(path);
         }
+        if let (Some(fmi3), Some(c)) = (spec.fmi3, compare_checked_in3(ws, spec))
+            && c != CheckedIn::Matches
+        {
+            let path = checked_in_model_description3(ws, spec.model_identifier);
+            write_atomically(&path, (fmi3.model_description)().as_bytes())?;
+            written.push(path);
+        }
     }
     Ok(written)
+}
+
+/// The FMI 3.0 platform folders of the FMI 2.0 platform `name` ([`platforms::ALL`]).
+pub fn fmi3_folders_of(name: &str) -> Result<&'static [&'static str], String> {
+    platforms::ALL
+        .iter()
+        .find(|p| p.name == name)
+        .map(|p| p.fmi3_folders)
+        .ok_or_else(|| format!("platform {name} has no FMI 3.0 folder in platforms::ALL"))
 }
 
 /// Paths of the building machine that must not occur in a packaged library: the workspace
@@ -90,7 +144,9 @@ pub fn build_machine_paths(ws: &Workspace) -> Vec<String> {
 }
 
 /// Builds, checks and writes the `.fmu` of every spec with the libraries of every
-/// platform of [`platforms::ALL`]; returns the archive paths.
+/// platform of [`platforms::ALL`], and the FMI 3.0 edition of every spec that has one;
+/// returns the archive paths: the FMI 2.0 archives in the order of `specs`, then the FMI
+/// 3.0 ones.
 pub fn package(ws: &Workspace, specs: &[FmuSpec]) -> Result<Vec<PathBuf>, String> {
     package_with(ws, specs, false)
 }
@@ -105,6 +161,7 @@ pub fn package_with(ws: &Workspace, specs: &[FmuSpec], host_only: bool) -> Resul
     let needles = build_machine_paths(ws);
     let needles: Vec<&str> = needles.iter().map(String::as_str).collect();
     let mut written = Vec::new();
+    let mut written3 = Vec::new();
     for spec in specs {
         let libs = &libs[spec.lib_name];
         for lib in libs {
@@ -136,6 +193,21 @@ pub fn package_with(ws: &Workspace, specs: &[FmuSpec], host_only: bool) -> Resul
         let path = ws.fmu_dir().join(format!("{}.fmu", spec.model_identifier));
         write_atomically(&path, &fmu)?;
         written.push(path);
+        if let Some(fmi3) = &spec.fmi3 {
+            let mut binaries = Vec::new();
+            for lib in libs {
+                for folder in fmi3_folders_of(lib.platform)? {
+                    binaries.push((*folder, lib.ext, lib.bytes.clone()));
+                }
+            }
+            let names: Vec<&str> = binaries.iter().map(|b| b.0).collect();
+            let entries = archive::fmu3_entries_for(spec, fmi3, &binaries, &names, &extras)?;
+            let fmu = archive::zip_deterministic(entries)?;
+            let path = fmu3_path(ws, spec.model_identifier);
+            write_atomically(&path, &fmu)?;
+            written3.push(path);
+        }
     }
+    written.extend(written3);
     Ok(written)
 }

@@ -7,9 +7,10 @@ use std::process::ExitCode;
 const USAGE: &str = "\
 usage: cargo run --release -p packaging [-- OPTION]
 
-Builds the FMU libraries in release mode for linux64 (glibc 2.17), win64, win32 and
-darwin64 (universal x86_64 + arm64, also in aarch64-darwin), checks each, writes
-target/fmu/<ModelIdentifier>.fmu, then the system files of the cases beside them:
+Builds the FMU libraries in release mode for linux64 and aarch64-linux (glibc 2.17),
+win64, win32 and darwin64 (universal x86_64 + arm64, also in aarch64-darwin), checks each, writes
+target/fmu/<ModelIdentifier>.fmu and its FMI 3.0 edition target/fmu/fmi3/<ModelIdentifier>.fmu,
+then the system files of the cases beside them:
 cases/<Case>.json, parameters/*.ssv|json, <Case>.ssp and <Case>/OspSystemStructure.xml,
 and the fmi-cross-check layout
 target/cross-check/fmus/2.0/cs/<platform>/auv-cmg-fmu/<version>/<ModelIdentifier>/.
@@ -18,6 +19,7 @@ options:
   --host-only                  build the host platform only (plain cargo, no cross tools,
                                the host's glibc; also PACKAGING_HOST_ONLY=1), for fast loops
   --update-model-descriptions  also rewrite the checked-in modelDescription/<ModelIdentifier>.xml
+                               and modelDescription/fmi3/<ModelIdentifier>.xml
   -h, --help                   print this help
 ";
 
@@ -60,13 +62,15 @@ fn run(update: bool, host_only: bool) -> Result<(), String> {
         }
     } else {
         for spec in &specs {
-            match packaging::compare_checked_in(&ws, spec) {
-                CheckedIn::Matches => {}
-                CheckedIn::Missing(p) | CheckedIn::Differs(p) => eprintln!(
-                    "packaging: warning: {} is not the generated model description; refresh \
-                     it with `{UPDATE_COMMAND}`",
-                    relative(&ws, &p)
-                ),
+            for c in packaging::compare_all_checked_in(&ws, spec) {
+                match c {
+                    CheckedIn::Matches => {}
+                    CheckedIn::Missing(p) | CheckedIn::Differs(p) => eprintln!(
+                        "packaging: warning: {} is not the generated model description; refresh \
+                         it with `{UPDATE_COMMAND}`",
+                        relative(&ws, &p)
+                    ),
+                }
             }
         }
     }

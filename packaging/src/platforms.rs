@@ -3,9 +3,15 @@
 //! | folder | target(s) | built with |
 //! |---|---|---|
 //! | `linux64` | `x86_64-unknown-linux-gnu.2.17` | `cargo-zigbuild` (glibc 2.17 baseline) |
+//! | `aarch64-linux` | `aarch64-unknown-linux-gnu.2.17` | `cargo-zigbuild` (glibc 2.17 baseline) |
 //! | `win64` | `x86_64-pc-windows-gnu` | `cargo` with Debian's mingw-w64 (`x86_64-w64-mingw32-gcc`) |
 //! | `win32` | `i686-pc-windows-gnu` | `cargo` with Debian's mingw-w64 (`i686-w64-mingw32-gcc`) |
 //! | `darwin64`, `aarch64-darwin` | `x86_64-apple-darwin` + `aarch64-apple-darwin` | `cargo-zigbuild`, merged by `llvm-lipo` into one universal dylib |
+//!
+//! FMI 2.0 names no folder for 64-bit ARM Linux; `aarch64-linux` (the FMI 3.0 name) is
+//! where FMI 2.0 importers such as rust-fmi look for one (FMPy 0.3.32 looks in `linux64`
+//! on aarch64 too), while `linux64` stays x86_64. Its glibc baseline is that of
+//! `linux64`, 2.17, which is also glibc's first release for aarch64.
 //!
 //! `darwin64` is x86_64 in the FMI 2.0 standard, yet FMPy, the FMI Library and fmi4c open
 //! it on arm64 Macs too, so it holds the universal dylib; `aarch64-darwin` (the FMI 3 name,
@@ -27,7 +33,7 @@ use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
-/// One FMI 2.0 platform of the archives.
+/// One platform of the archives (its FMI 2.0 and its FMI 3.0 folders).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Platform {
     /// The folder under `binaries/` (the first of [`Platform::folders`]).
@@ -71,6 +77,13 @@ pub const LINUX64: Platform = Platform {
     ext: "so",
     targets: &[Target { cargo_target: "x86_64-unknown-linux-gnu.2.17", tool: Tool::ZigBuild, ext: "so" }],
 };
+pub const AARCH64_LINUX: Platform = Platform {
+    name: "aarch64-linux",
+    folders: &["aarch64-linux"],
+    fmi3_folders: &["aarch64-linux"],
+    ext: "so",
+    targets: &[Target { cargo_target: "aarch64-unknown-linux-gnu.2.17", tool: Tool::ZigBuild, ext: "so" }],
+};
 pub const WIN64: Platform = Platform {
     name: "win64",
     folders: &["win64"],
@@ -97,7 +110,7 @@ pub const DARWIN64: Platform = Platform {
 };
 
 /// Every platform of a full packaging run, in archive order.
-pub const ALL: &[Platform] = &[LINUX64, WIN64, WIN32, DARWIN64];
+pub const ALL: &[Platform] = &[LINUX64, AARCH64_LINUX, WIN64, WIN32, DARWIN64];
 
 /// The Rust targets (without cargo-zigbuild's glibc suffix) that `rustup target add` must
 /// have installed for [`ALL`]; `scripts/setup.sh` installs the same list.

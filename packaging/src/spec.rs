@@ -1,6 +1,6 @@
 //! The list of FMUs this workspace ships, and what packaging needs to know of each.
 
-use fmu_runtime::{Model, ModelInfo, UnitDef, Variable, xml};
+use fmu_runtime::{Model, ModelInfo, Terminal, UnitDef, Variable, xml, xml3};
 
 /// One FMU to package: everything the archive, its documentation and the checks need.
 ///
@@ -26,9 +26,38 @@ pub struct FmuSpec {
     pub model_description: fn() -> String,
     /// `fmu_runtime::xml::guid::<M>`.
     pub guid: fn() -> String,
+    /// The FMI 3.0 edition (`target/fmu/fmi3/<ModelIdentifier>.fmu`, its model description
+    /// checked in as `modelDescription/fmi3/<ModelIdentifier>.xml`); `None`: FMI 2.0 only.
+    pub fmi3: Option<Fmi3Spec>,
     /// An HTML fragment with the model's equations and conventions, included verbatim in
     /// `documentation/index.html` (empty: no such section).
     pub doc_html: &'static str,
+}
+
+/// What packaging needs of an FMU's FMI 3.0 edition, generated from the same table.
+#[derive(Clone, Copy, Debug)]
+pub struct Fmi3Spec {
+    /// `fmu_runtime::xml3::model_description3::<M>`.
+    pub model_description: fn() -> String,
+    /// `fmu_runtime::xml3::instantiation_token::<M>`.
+    pub instantiation_token: fn() -> String,
+    /// `fmu_runtime::xml3::terminals_and_icons::<M>`: `terminalsAndIcons.xml`, if the model
+    /// declares terminals.
+    pub terminals_and_icons: fn() -> Option<String>,
+    /// The model's terminals ([`Model::TERMINALS`]).
+    pub terminals: &'static [Terminal],
+}
+
+impl Fmi3Spec {
+    /// The FMI 3.0 edition of model `M`.
+    pub fn of<M: Model>() -> Self {
+        Fmi3Spec {
+            model_description: xml3::model_description3::<M>,
+            instantiation_token: xml3::instantiation_token::<M>,
+            terminals_and_icons: xml3::terminals_and_icons::<M>,
+            terminals: M::TERMINALS,
+        }
+    }
 }
 
 impl FmuSpec {
@@ -43,6 +72,7 @@ impl FmuSpec {
             units: M::UNITS,
             model_description: xml::model_description::<M>,
             guid: xml::guid::<M>,
+            fmi3: Some(Fmi3Spec::of::<M>()),
             doc_html,
         }
     }

@@ -269,24 +269,32 @@ fn checked_in_model_descriptions_match_the_generated_ones() {
     let specs = fmu_specs();
     let mut problems = Vec::new();
     for s in &specs {
-        match packaging::compare_checked_in(&ws, s) {
-            CheckedIn::Matches => {}
-            CheckedIn::Missing(p) => problems.push(format!("{} is missing", p.display())),
-            CheckedIn::Differs(p) => problems.push(format!(
-                "{} differs from the model description generated from the variable table of {}",
-                p.display(),
-                s.model_identifier
-            )),
+        assert!(s.fmi3.is_some(), "{}: every shipped FMU has an FMI 3.0 edition", s.model_identifier);
+        // FMI 2.0 (modelDescription/<id>.xml), then FMI 3.0 (modelDescription/fmi3/<id>.xml).
+        for c in packaging::compare_all_checked_in(&ws, s) {
+            match c {
+                CheckedIn::Matches => {}
+                CheckedIn::Missing(p) => problems.push(format!("{} is missing", p.display())),
+                CheckedIn::Differs(p) => problems.push(format!(
+                    "{} differs from the model description generated from the variable table of {}",
+                    p.display(),
+                    s.model_identifier
+                )),
+            }
         }
     }
     // No stale copy of a model that is no longer packaged.
-    if let Ok(dir) = std::fs::read_dir(ws.model_description_dir()) {
+    for (dir, shown) in [
+        (ws.model_description_dir(), "modelDescription".to_owned()),
+        (ws.model_description_dir().join(packaging::FMI3_DIR), format!("modelDescription/{}", packaging::FMI3_DIR)),
+    ] {
+        let Ok(dir) = std::fs::read_dir(dir) else { continue };
         for f in dir.flatten() {
             let name = f.file_name().to_string_lossy().into_owned();
             if let Some(id) = name.strip_suffix(".xml")
                 && !specs.iter().any(|s| s.model_identifier == id)
             {
-                problems.push(format!("modelDescription/{name} belongs to no FMU in fmu_specs()"));
+                problems.push(format!("{shown}/{name} belongs to no FMU in fmu_specs()"));
             }
         }
     }
@@ -304,11 +312,18 @@ fn update_writes_only_what_differs() {
     let ws = Workspace { root: dir.clone(), target_dir: dir.join("target") };
     let s = spec("");
     let written = packaging::update_model_descriptions(&ws, &[s]).unwrap();
-    assert_eq!(written, [dir.join("modelDescription/TestFmu.xml")]);
+    assert_eq!(written, [dir.join("modelDescription/TestFmu.xml"), dir.join("modelDescription/fmi3/TestFmu.xml")]);
     assert_eq!(packaging::compare_checked_in(&ws, &s), CheckedIn::Matches);
+    assert_eq!(packaging::compare_checked_in3(&ws, &s), Some(CheckedIn::Matches));
+    assert_eq!(std::fs::read_to_string(&written[1]).unwrap(), fmu_runtime::xml3::model_description3::<TestFmu>());
     assert!(packaging::update_model_descriptions(&ws, &[s]).unwrap().is_empty());
     std::fs::write(&written[0], "stale").unwrap();
     assert!(matches!(packaging::compare_checked_in(&ws, &s), CheckedIn::Differs(_)));
+    assert_eq!(packaging::compare_checked_in3(&ws, &s), Some(CheckedIn::Matches), "the FMI 3.0 copy is apart");
+    std::fs::write(&written[1], "stale").unwrap();
+    assert_eq!(packaging::update_model_descriptions(&ws, &[s]).unwrap(), written, "both rewritten");
+    let fmi2_only = FmuSpec { fmi3: None, ..s };
+    assert_eq!(packaging::compare_checked_in3(&ws, &fmi2_only), None);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -317,7 +332,11 @@ fn update_writes_only_what_differs() {
 
 #[test]
 fn export_check_rules() {
-    let all: Vec<String> = symbols::REQUIRED_FMI2_CS_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    let all: Vec<String> = symbols::REQUIRED_FMI2_CS_FUNCTIONS
+        .iter()
+        .chain(symbols::REQUIRED_FMI3_FUNCTIONS)
+        .map(|s| s.to_string())
+        .collect();
     assert_eq!(symbols::check_exports(&all), Ok(()));
     let mut with_me = all.clone();
     with_me.push("fmi2SetTime".into());

@@ -1,10 +1,11 @@
 //! The libraries of every platform in the packaged `.fmu`s (`target/fmu/`, written by
 //! `cargo run --release -p packaging` before the tests run): each folder is there, each
-//! library is of its platform's format and architecture, exports the `fmi2*` functions
-//! and nothing else, imports only system libraries, needs no glibc above 2.17 (linux64),
-//! has the relative install name and a valid ad-hoc signature on the arm64 slice
-//! (darwin64), and holds no path of the building machine. The checks themselves are
-//! tested on broken inputs below.
+//! library is of its platform's format and architecture, exports the `fmi2*` and the FMI
+//! 3.0 functions and nothing else, imports only system libraries, needs no glibc above
+//! 2.17 (linux64, aarch64-linux), has the relative install name and a valid ad-hoc
+//! signature on the arm64 slice (darwin64), and holds no path of the building machine;
+//! the FMI 3.0 archives (`target/fmu/fmi3/`) hold the same libraries under the FMI 3.0
+//! folder names. The checks themselves are tested on broken inputs below.
 
 use packaging::inspect::{self, CS_ADHOC};
 use packaging::{Workspace, fmu_specs, platforms};
@@ -18,11 +19,19 @@ type Files = Vec<(String, Vec<u8>)>;
 
 /// `(spec, files of its .fmu)` for every packaged FMU.
 fn packaged() -> Vec<(packaging::FmuSpec, Files)> {
-    let ws = Workspace::locate().unwrap();
+    packaged_in(&Workspace::locate().unwrap().fmu_dir())
+}
+
+/// `(spec, files of its FMI 3.0 .fmu)` for every packaged FMU, from `<target>/fmu/fmi3/`.
+fn packaged3() -> Vec<(packaging::FmuSpec, Files)> {
+    packaged_in(&Workspace::locate().unwrap().fmu_dir().join("fmi3"))
+}
+
+fn packaged_in(dir: &std::path::Path) -> Vec<(packaging::FmuSpec, Files)> {
     fmu_specs()
         .into_iter()
         .map(|s| {
-            let path = ws.fmu_dir().join(format!("{}.fmu", s.model_identifier));
+            let path = dir.join(format!("{}.fmu", s.model_identifier));
             let bytes = std::fs::read(&path).unwrap_or_else(|e| {
                 panic!("{}: {e}; package first with `cargo run --release -p packaging`", path.display())
             });
@@ -61,7 +70,10 @@ fn every_platform_is_in_every_fmu_and_passes_its_checks() {
                 for s in &bin.slices {
                     let fmi2 = s.exports.iter().filter(|e| e.starts_with("fmi2")).count();
                     assert_eq!(fmi2, 44, "{folder} {}: the 44 fmi2 functions", s.arch);
-                    let others: Vec<&String> = s.exports.iter().filter(|e| !e.starts_with("fmi2")).collect();
+                    let fmi3 = s.exports.iter().filter(|e| e.starts_with("fmi3")).count();
+                    assert_eq!(fmi3, 75, "{folder} {}: the 75 functions of fmi3Functions.h", s.arch);
+                    let others: Vec<&String> =
+                        s.exports.iter().filter(|e| !e.starts_with("fmi2") && !e.starts_with("fmi3")).collect();
                     assert!(
                         others.iter().all(|e| p.name == "darwin64" && inspect::macho_tolerated_export(e)),
                         "{folder} {}: {others:?}",
@@ -76,13 +88,59 @@ fn every_platform_is_in_every_fmu_and_passes_its_checks() {
     }
 }
 
+/// The FMI 3.0 archive of each FMU holds, in every FMI 3.0 folder of every platform
+/// (`x86_64-linux`, `aarch64-linux`, `x86_64-windows`, `x86-windows`, `x86_64-darwin`,
+/// `aarch64-darwin`), the very library of the FMI 2.0 archive (one library serves both
+/// editions), and no other folder.
+#[test]
+fn every_platform_is_in_every_fmi3_fmu_with_the_fmi2_library() {
+    let fmi2 = packaged();
+    for (spec, files) in packaged3() {
+        let (_, files2) = fmi2.iter().find(|(s, _)| s.model_identifier == spec.model_identifier).unwrap();
+        let mut folders: Vec<&str> = files.iter().filter_map(|f| f.0.strip_prefix("binaries/")).collect();
+        folders.sort_unstable();
+        let mut want: Vec<String> = platforms::ALL
+            .iter()
+            .flat_map(|p| p.fmi3_folders.iter().map(|f| format!("{f}/{}.{}", spec.model_identifier, p.ext)))
+            .collect();
+        want.sort_unstable();
+        assert_eq!(folders, want, "{}: the binaries of the FMI 3.0 archive", spec.model_identifier);
+        for p in platforms::ALL {
+            for folder in p.fmi3_folders {
+                let lib = library(&files, &spec, folder, p.ext);
+                assert!(lib == library(files2, &spec, p.folders[0], p.ext), "{folder}: not the {} library", p.name);
+            }
+        }
+        eprintln!("{}: FMI 3.0 archive, {} platform folders", spec.model_identifier, want.len());
+    }
+}
+
 #[test]
 fn the_platform_details_are_as_documented() {
     for (spec, files) in packaged() {
-        let linux = inspect::inspect(library(&files, &spec, "linux64", "so")).unwrap();
-        let v = linux.slices[0].max_glibc.unwrap();
-        assert!(v <= inspect::GLIBC_BASELINE, "{v:?}");
-        eprintln!("{}: linux64 needs at most GLIBC_{}.{}", spec.model_identifier, v.0, v.1);
+        for (folder, arch, loader) in
+            [("linux64", "x86_64", "ld-linux-x86-64.so.2"), ("aarch64-linux", "arm64", "ld-linux-aarch64.so.1")]
+        {
+            let linux = inspect::inspect(library(&files, &spec, folder, "so")).unwrap();
+            let s = &linux.slices[0];
+            assert_eq!((s.format.as_str(), s.arch.as_str()), ("elf64", arch), "{folder}");
+            let v = s.max_glibc.unwrap();
+            assert!(v <= inspect::GLIBC_BASELINE, "{folder}: {v:?}");
+            assert!(s.imports.iter().any(|i| i == "libc.so.6"), "{folder}: {:?}", s.imports);
+            assert!(
+                s.imports.iter().all(|i| !i.starts_with("ld-linux") || i == loader),
+                "{folder}: another architecture's loader in {:?}",
+                s.imports
+            );
+            eprintln!("{}: {folder} needs at most GLIBC_{}.{}, needs {:?}", spec.model_identifier, v.0, v.1, s.imports);
+        }
+        // The ELF machine field itself: EM_X86_64 (62) and EM_AARCH64 (183), little-endian.
+        for (folder, machine) in [("linux64", 62u16), ("aarch64-linux", 183)] {
+            let lib = library(&files, &spec, folder, "so");
+            assert_eq!(&lib[..4], b"\x7fELF");
+            assert_eq!((lib[4], lib[5]), (2, 1), "{folder}: ELFCLASS64, ELFDATA2LSB");
+            assert_eq!(u16::from_le_bytes([lib[18], lib[19]]), machine, "{folder}: e_machine");
+        }
         for folder in ["win64", "win32"] {
             let win = inspect::inspect(library(&files, &spec, folder, "dll")).unwrap();
             assert!(win.slices[0].exports.iter().any(|e| e == "fmi2DoStep"), "plain cdecl names");
@@ -148,9 +206,23 @@ fn the_checks_refuse_the_wrong_platform_and_foreign_imports() {
     let (spec, files) = packaged().remove(0);
     let win64 = library(&files, &spec, "win64", "dll");
     let linux = library(&files, &spec, "linux64", "so");
+    let arm = library(&files, &spec, "aarch64-linux", "so");
     assert!(inspect::check("win32", win64, &spec).is_err(), "PE32+ is not win32");
     assert!(inspect::check("darwin64", linux, &spec).is_err());
     assert!(inspect::check("linux64", win64, &spec).is_err());
+    let err = inspect::check("aarch64-linux", linux, &spec).unwrap_err();
+    assert!(err.contains(r#"[("elf64", "x86_64")]"#), "{err}");
+    let err = inspect::check("linux64", arm, &spec).unwrap_err();
+    assert!(err.contains(r#"[("elf64", "arm64")]"#), "{err}");
+    // A big-endian ELF (aarch64_be has EM_AARCH64 too) is refused: the data byte flipped.
+    let mut be = arm.to_vec();
+    be[5] = 2;
+    assert!(inspect::check("aarch64-linux", &be, &spec).is_err());
+    assert!(inspect::linux_allowed_needed("arm64", "ld-linux-aarch64.so.1"));
+    assert!(!inspect::linux_allowed_needed("arm64", "ld-linux-x86-64.so.2"));
+    assert!(!inspect::linux_allowed_needed("x86_64", "ld-linux-aarch64.so.1"));
+    assert!(inspect::linux_allowed_needed("x86_64", "libgcc_s.so.1"));
+    assert!(!inspect::linux_allowed_needed("arm64", "libstdc++.so.6"));
     for bad in ["libgcc_s_dw2-1.dll", "libwinpthread-1.dll", "vcruntime140.dll", "libstdc++-6.dll"] {
         assert!(!inspect::allowed_import(bad), "{bad}");
     }
@@ -260,11 +332,51 @@ fn setup_decisions_see_what_is_missing() {
     assert_eq!(run("PATH=$WITH find_lipo"), (Some(0), fake.display().to_string()));
     assert_eq!(run("PATH=$WITHOUT find_lipo").0, Some(1));
     let (code, out) = run("rustup() { echo x86_64-pc-windows-gnu; }; missing_rust_targets");
-    assert_eq!((code, out.as_str()), (Some(0), "i686-pc-windows-gnu\nx86_64-apple-darwin\naarch64-apple-darwin"));
+    assert_eq!(
+        (code, out.as_str()),
+        (Some(0), "aarch64-unknown-linux-gnu\ni686-pc-windows-gnu\nx86_64-apple-darwin\naarch64-apple-darwin")
+    );
+    let (_, out) = run(
+        "rustup() { printf '%s\\n' x86_64-unknown-linux-gnu aarch64-unknown-linux-gnu; }; missing_rust_targets | wc -l",
+    );
+    assert_eq!(out, "4", "aarch64-unknown-linux-gnu installed");
     let (_, out) = run("rustup() { return 1; }; missing_rust_targets | wc -l");
-    assert_eq!(out, "4", "no rustup answer: every target is missing");
+    assert_eq!(out, "5", "no rustup answer: every target is missing");
     let (_, out) = run("missing_debs no-such-package-xyz no-such-package-xyz:i386");
     assert_eq!(out, "no-such-package-xyz\nno-such-package-xyz:i386");
+    // The aarch64-linux tools: a machine without any (no command on PATH, dpkg-query knows
+    // no package), one with all (fakes on PATH, dpkg-query says installed), one with only
+    // qemu-user-static's emulator name.
+    let fake_cmd = |dir: &std::path::Path, name: &str, body: &str| {
+        let f = dir.join(name);
+        std::fs::write(&f, format!("#!/bin/sh\n{body}\n")).unwrap();
+        std::process::Command::new("chmod").arg("+x").arg(&f).status().unwrap();
+        f
+    };
+    let with_static = dir.join("with-static");
+    std::fs::create_dir_all(&with_static).unwrap();
+    // `dpkg-query` answering "installed" for any package, and one that knows none (exit 1,
+    // no output, as for a package never installed); with-static has no dpkg-query at all.
+    fake_cmd(&with, "dpkg-query", "printf 'install ok installed'");
+    fake_cmd(&without, "dpkg-query", "exit 1");
+    let qemu = fake_cmd(&with, "qemu-aarch64", "");
+    let qemu_static = fake_cmd(&with_static, "qemu-aarch64-static", "");
+    fake_cmd(&with, "aarch64-linux-gnu-gcc", "");
+    assert_eq!(run("PATH=$WITH find_qemu_aarch64"), (Some(0), qemu.display().to_string()));
+    let with_static_run = |script: &str| run(&format!("PATH={}; {script}", with_static.display()));
+    assert_eq!(with_static_run("find_qemu_aarch64"), (Some(0), qemu_static.display().to_string()));
+    assert_eq!(run("PATH=$WITHOUT find_qemu_aarch64").0, Some(1));
+    assert_eq!(
+        run("PATH=$WITHOUT; missing_aarch64_debs"),
+        (Some(0), "gcc-aarch64-linux-gnu\nqemu-user\nlibc6-dev-arm64-cross".to_owned()),
+        "a machine without the aarch64 tools"
+    );
+    assert_eq!(run("PATH=$WITH; missing_aarch64_debs"), (Some(0), String::new()), "a machine with them");
+    assert_eq!(
+        with_static_run("missing_aarch64_debs").1,
+        "gcc-aarch64-linux-gnu\nlibc6-dev-arm64-cross",
+        "qemu-aarch64-static serves as the emulator"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

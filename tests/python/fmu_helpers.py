@@ -24,6 +24,9 @@ FMU_DIR = REPO_ROOT / "target" / "fmu"
 PLANT_FMU = FMU_DIR / "AuvCmgPlant.fmu"
 CONTROLLER_FMU = FMU_DIR / "FtcesoSmcController.fmu"
 EXPECTED_FMUS = (PLANT_FMU, CONTROLLER_FMU)
+# The FMI 3.0 editions: the same file names in target/fmu/fmi3/.
+FMU3_DIR = FMU_DIR / "fmi3"
+EXPECTED_FMUS3 = tuple(FMU3_DIR / p.name for p in EXPECTED_FMUS)
 
 # If the FMU ever renames a variable, map oracle name -> FMU name here (and tell the team).
 NAME_MAP: Dict[str, str] = {}

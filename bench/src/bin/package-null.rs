@@ -43,6 +43,8 @@ fn spec(
         units: fmu_runtime::vars::UNITS,
         model_description,
         guid,
+        // FMI 2.0 only: the benchmarks load the FMI 2.0 archives.
+        fmi3: None,
         doc_html: "<p>A do-nothing FMU for benchmarks only: the variables of the real FMU, no model.</p>",
     }
 }

@@ -2,7 +2,7 @@
 
 use super::docs;
 use super::reference::{self, Extras};
-use crate::spec::FmuSpec;
+use crate::spec::{Fmi3Spec, FmuSpec};
 pub use crate::zipfile::{Entry, check_entry_name, timestamp, zip_deterministic};
 
 /// The files of an `.fmu` for `spec` with the shared library `library` built for
@@ -49,6 +49,36 @@ pub fn fmu_entries_for(
     ];
     for (folder, ext, bytes) in binaries {
         entries.push(Entry::executable(format!("binaries/{folder}/{id}.{ext}"), bytes.clone()));
+    }
+    entries.extend(reference::entries(spec, extras)?);
+    Ok(entries)
+}
+
+/// Where `terminalsAndIcons.xml` goes in an FMI 3.0 archive (FMI 3.0 §2.7).
+pub const TERMINALS_AND_ICONS: &str = "terminalsAndIcons/terminalsAndIcons.xml";
+
+/// The files of the FMI 3.0 edition of `spec` (`fmi3`): its model description, one library
+/// per `(folder, ext, bytes)` of `binaries` (the FMI 3.0 platform folders, the same bytes as
+/// the FMI 2.0 archive), the documentation listing `platforms`, `terminalsAndIcons.xml` when
+/// the model declares terminals, plus what `extras` adds (the same reference files as the
+/// FMI 2.0 archive).
+pub fn fmu3_entries_for(
+    spec: &FmuSpec,
+    fmi3: &Fmi3Spec,
+    binaries: &[(&str, &str, Vec<u8>)],
+    platforms: &[&str],
+    extras: &Extras,
+) -> Result<Vec<Entry>, String> {
+    let id = spec.model_identifier;
+    let mut entries = vec![
+        Entry::file("modelDescription.xml", (fmi3.model_description)()),
+        Entry::file("documentation/index.html", docs::index_html3_with(spec, fmi3, platforms, extras)),
+    ];
+    for (folder, ext, bytes) in binaries {
+        entries.push(Entry::executable(format!("binaries/{folder}/{id}.{ext}"), bytes.clone()));
+    }
+    if let Some(xml) = (fmi3.terminals_and_icons)() {
+        entries.push(Entry::file(TERMINALS_AND_ICONS, xml));
     }
     entries.extend(reference::entries(spec, extras)?);
     Ok(entries)

@@ -2,10 +2,10 @@
 //! model description.
 
 use super::reference::{self, Extras};
-use crate::spec::FmuSpec;
+use crate::spec::{Fmi3Spec, FmuSpec};
 pub use crate::xmlw::escape;
 use fmu_runtime::xml::{self, GENERATION_DATE, GENERATION_TOOL};
-use fmu_runtime::{Causality, Dependencies, LOG_CATEGORIES, VarType, Variable};
+use fmu_runtime::{Causality, Dependencies, LOG_CATEGORIES, VarType, Variable, variables3, xml3};
 use std::fmt::Write as _;
 
 /// Marks the start of the model's own documentation fragment ([`FmuSpec::doc_html`]).
@@ -105,14 +105,26 @@ fn fact(out: &mut String, name: &str, value_html: &str) {
     let _ = writeln!(out, "<tr><th>{name}</th><td>{value_html}</td></tr>");
 }
 
-/// Known limits, shown on every page (docs/CROSS-TOOL.md has the measurements).
+/// Inputs held over a step, and what that means for Jacobi-style masters (both editions).
+const LIMIT_HELD_INPUTS: &str = "Inputs are held constant over a communication step. The controller's command has direct \
+     feedthrough from its measurements, so masters that exchange Jacobi-style (libcosim, FMPy \
+     <code>simulate_ssp</code>, an FMUContainer in parallel mode) add one communication step of \
+     delay in the loop: their results differ from a Gauss-Seidel master by O(h).";
+
+/// Where the reference result comes from (both editions).
+const LIMIT_REFERENCE: &str = "The reference result (FMI-LS-REF, <code>extra/org.fmi-standard.fmi-ls-ref/</code>) is the \
+     FMU alone driven by a recorded input, produced on linux64 with the masters below; the \
+     results are bit-identical on every platform only as far as the same binary code runs \
+     (pure-Rust <code>libm</code>, no fused multiply-add contraction).";
+
+/// Known limits, shown on every page of the FMI 2.0 edition (docs/CROSS-TOOL.md has the
+/// measurements).
+/// The first entry is for a Co-Simulation-only model; a model with Model Exchange shows
+/// [`LIMIT_FIXED_STEPS_ME`] instead.
 pub const KNOWN_LIMITS: &[&str] = &[
     "Co-Simulation only (no Model Exchange), fixed internal steps: the tolerance of the \
      default experiment is not used.",
-    "Inputs are held constant over a communication step. The controller's command has direct \
-     feedthrough from its measurements, so masters that exchange Jacobi-style (libcosim, FMPy \
-     <code>simulate_ssp</code>, an FMUContainer in parallel mode) add one communication step of \
-     delay in the loop: their results differ from a Gauss-Seidel master by O(h).",
+    LIMIT_HELD_INPUTS,
     "FMPy <code>simulate_ssp</code> starts every connector at 0 and applies no \
      <code>ssd:ParameterBinding</code>: pass <code>parameter_set=read_ssv(...)</code>.",
     "libcosim counts time in integer nanoseconds: its communication points are the correctly \
@@ -121,11 +133,34 @@ pub const KNOWN_LIMITS: &[&str] = &[
      bits, and the closed loop can amplify that over long runs.",
     "The OSP-IS description (<code>&lt;modelName&gt;_OspModelDescription.xml</code>) is shipped \
      beside the FMU, where libcosim looks for it, not inside it.",
-    "The reference result (FMI-LS-REF, <code>extra/org.fmi-standard.fmi-ls-ref/</code>) is the \
-     FMU alone driven by a recorded input, produced on linux64 with the masters below; the \
-     results are bit-identical on every platform only as far as the same binary code runs \
-     (pure-Rust <code>libm</code>, no fused multiply-add contraction).",
+    LIMIT_REFERENCE,
 ];
+
+/// The first known limit of the FMI 2.0 edition of a model that also declares Model Exchange.
+pub const LIMIT_FIXED_STEPS_ME: &str = "Co-Simulation with fixed internal steps: the tolerance of the default experiment \
+     is not used there (in Model Exchange the master's integrator sets the steps).";
+
+/// Known limits of the FMI 3.0 edition.
+pub const KNOWN_LIMITS_FMI3: &[&str] = &[
+    "Co-Simulation without Event Mode, intermediate update or early return \
+     (<code>hasEventMode=\"false\"</code>): events stay inside <code>fmi3DoStep</code>; fixed \
+     internal steps, so the tolerance of the default experiment is not used there.",
+    "Arrays of fixed size (<code>&lt;Dimension start=\"n\"/&gt;</code>), no structural parameters; \
+     the dependencies are per array (<code>providesPerElementDependencies=\"false\"</code>).",
+    LIMIT_HELD_INPUTS,
+    "The system files (SSP, OSP) and the fmi-cross-check layout use the FMI 2.0 edition; \
+     libcosim does not load FMI 3.0 FMUs.",
+    "<code>terminalsAndIcons.xml</code> declares terminals (matching rule <code>bus</code>) \
+     and no icons.",
+    LIMIT_REFERENCE,
+];
+
+/// Which edition a page describes.
+#[derive(Clone, Copy)]
+enum Edition<'a> {
+    Fmi2,
+    Fmi3(&'a Fmi3Spec),
+}
 
 /// The page for `spec`, whose archive holds binaries for `platforms`.
 pub fn index_html(spec: &FmuSpec, platforms: &[&str]) -> String {
@@ -135,6 +170,22 @@ pub fn index_html(spec: &FmuSpec, platforms: &[&str]) -> String {
 /// The page for `spec` with what packaging found in `reference/` (a plot of the reference
 /// result, the masters it was checked with).
 pub fn index_html_with(spec: &FmuSpec, platforms: &[&str], extras: &Extras) -> String {
+    page(spec, platforms, extras, Edition::Fmi2)
+}
+
+/// The page of the FMI 3.0 edition of `spec` (`fmi3`), whose archive holds binaries for
+/// the FMI 3.0 platform folders `platforms`: the same page with the FMI 3.0 facts, the
+/// arrays and the terminals.
+pub fn index_html3_with(spec: &FmuSpec, fmi3: &Fmi3Spec, platforms: &[&str], extras: &Extras) -> String {
+    page(spec, platforms, extras, Edition::Fmi3(fmi3))
+}
+
+/// "Co-Simulation" or "Co-Simulation and Model Exchange".
+fn interfaces(spec: &FmuSpec) -> &'static str {
+    if spec.info.model_exchange.is_some() { "Co-Simulation and Model Exchange" } else { "Co-Simulation" }
+}
+
+fn page(spec: &FmuSpec, platforms: &[&str], extras: &Extras, edition: Edition) -> String {
     let info = &spec.info;
     let vars = (spec.variables)();
     let id = escape(spec.model_identifier);
@@ -147,10 +198,24 @@ pub fn index_html_with(spec: &FmuSpec, platforms: &[&str], extras: &Extras) -> S
         out,
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
          <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
-         <title>{id}: FMI 2.0 Co-Simulation FMU</title>\n<style>\n{STYLE}</style>\n</head>\n<body>\n\
-         <header>\n<h1>{id}</h1>\n<p class=\"lead\">{}</p>\n</header>\n",
+         <title>{id}: {}</title>\n<style>\n{STYLE}</style>\n</head>\n<body>\n\
+         <header>\n<h1>{id}</h1>\n<p class=\"lead\">{}</p>\n",
+        match edition {
+            Edition::Fmi2 => "FMI 2.0 Co-Simulation FMU".to_owned(),
+            Edition::Fmi3(_) => format!("FMI 3.0 FMU ({})", interfaces(spec)),
+        },
         escape(info.description)
     );
+    if let Edition::Fmi3(_) = edition {
+        let _ = writeln!(
+            out,
+            "<p>The FMI 3.0 edition: the same library and the same variables as the FMI 2.0 edition \
+             (<code>{id}.fmu</code> beside the folder <code>fmi3/</code>), generated from the same table; \
+             the vectors <code>q[1]</code>..<code>q[4]</code> are the array <code>q</code> here (see \
+             <a href=\"#arrays\">Arrays</a>).</p>"
+        );
+    }
+    out.push_str("</header>\n");
 
     out.push_str("<nav><p>Contents: <a href=\"#summary\">Summary</a> · ");
     out.push_str("<a href=\"#model-description\">Model description</a> · ");
@@ -160,6 +225,12 @@ pub fn index_html_with(spec: &FmuSpec, platforms: &[&str], extras: &Extras) -> S
     out.push_str("<a href=\"#interface\">Interface</a> · <a href=\"#parameters\">Parameters</a> · ");
     if !locals.is_empty() {
         out.push_str("<a href=\"#locals\">Other variables</a> · ");
+    }
+    if let Edition::Fmi3(f) = edition {
+        out.push_str("<a href=\"#arrays\">Arrays</a> · ");
+        if !f.terminals.is_empty() {
+            out.push_str("<a href=\"#terminals\">Terminals</a> · ");
+        }
     }
     out.push_str("<a href=\"#logging\">Log categories</a> · ");
     if extras.reference.is_some() {
@@ -181,9 +252,19 @@ pub fn index_html_with(spec: &FmuSpec, platforms: &[&str], extras: &Extras) -> S
     }
     let last = counts.pop().unwrap_or_default();
     let counts = format!("{} and {last}", counts.join(", "));
+    let what = match edition {
+        Edition::Fmi2 => "An FMI 2.0 Co-Simulation FMU".to_owned(),
+        Edition::Fmi3(_) => format!("An FMI 3.0 {} FMU", interfaces(spec)),
+    };
+    let counts = match edition {
+        Edition::Fmi2 => counts,
+        Edition::Fmi3(_) => {
+            format!("{counts} (scalars; {} FMI 3.0 variables with the arrays and time)", variables3(vars).len() + 1)
+        }
+    };
     let _ = write!(
         out,
-        "<section id=\"summary\">\n<h2>Summary</h2>\n<p>An FMI 2.0 Co-Simulation FMU with {counts}. \
+        "<section id=\"summary\">\n<h2>Summary</h2>\n<p>{what} with {counts}. \
          Default experiment: from {} s to {} s with communication step {} s (tolerance {}).</p>\n\
          </section>\n",
         xml::format_real(de.start_time),
@@ -194,9 +275,18 @@ pub fn index_html_with(spec: &FmuSpec, platforms: &[&str], extras: &Extras) -> S
 
     out.push_str("<section id=\"model-description\">\n<h2>Model description</h2>\n<table class=\"facts\">\n<tbody>\n");
     let code = |s: &str| format!("<code>{}</code>", escape(s));
-    fact(&mut out, "FMI version", "2.0, Co-Simulation");
-    fact(&mut out, "modelIdentifier", &code(spec.model_identifier));
-    fact(&mut out, "GUID", &code(&(spec.guid)()));
+    match edition {
+        Edition::Fmi2 => {
+            fact(&mut out, "FMI version", "2.0, Co-Simulation");
+            fact(&mut out, "modelIdentifier", &code(spec.model_identifier));
+            fact(&mut out, "GUID", &code(&(spec.guid)()));
+        }
+        Edition::Fmi3(f) => {
+            fact(&mut out, "FMI version", &format!("3.0, {}", interfaces(spec)));
+            fact(&mut out, "modelIdentifier", &code(spec.model_identifier));
+            fact(&mut out, "Instantiation token", &code(&(f.instantiation_token)()));
+        }
+    }
     fact(&mut out, "Version", &escape(info.version));
     fact(&mut out, "Author", &escape(info.author));
     fact(&mut out, "Copyright", &escape(info.copyright));
@@ -212,7 +302,10 @@ pub fn index_html_with(spec: &FmuSpec, platforms: &[&str], extras: &Extras) -> S
     fact(&mut out, "Serialize FMU state", yes_no(info.can_serialize_fmu_state));
     fact(&mut out, "Needs execution tool", "no");
     fact(&mut out, "Only one instance per process", "no");
-    fact(&mut out, "Directional derivatives", "no");
+    fact(&mut out, "Directional derivatives", yes_no(info.provides_directional_derivative));
+    if let Edition::Fmi3(_) = edition {
+        fact(&mut out, "Event Mode in Co-Simulation", "no");
+    }
     out.push_str("</tbody>\n</table>\n</section>\n");
 
     out.push_str(FRAGMENT_BEGIN);
@@ -260,13 +353,18 @@ pub fn index_html_with(spec: &FmuSpec, platforms: &[&str], extras: &Extras) -> S
         out.push_str("</section>\n");
     }
 
+    if let Edition::Fmi3(f) = edition {
+        arrays_section(&mut out, spec);
+        terminals_section(&mut out, f);
+    }
+
     out.push_str("<section id=\"logging\">\n<h2>Log categories</h2>\n<table>\n<thead><tr><th>Category</th><th>Description</th></tr></thead>\n<tbody>\n");
     for c in LOG_CATEGORIES {
         let _ = writeln!(out, "<tr><td class=\"name\">{}</td><td>{}</td></tr>", escape(c.name), escape(c.description));
     }
     out.push_str("</tbody>\n</table>\n</section>\n");
 
-    reference_sections(&mut out, spec, extras);
+    reference_sections(&mut out, spec, extras, edition);
 
     let _ = write!(
         out,
@@ -277,7 +375,64 @@ pub fn index_html_with(spec: &FmuSpec, platforms: &[&str], extras: &Extras) -> S
     out
 }
 
-fn reference_sections(out: &mut String, spec: &FmuSpec, extras: &Extras) {
+/// The FMI 3.0 variables: each array with its value reference, size and elements (the
+/// scalars of the tables above), then `time` and the event indicators.
+fn arrays_section(out: &mut String, spec: &FmuSpec) {
+    let vars = (spec.variables)();
+    let vars3 = variables3(vars);
+    out.push_str(
+        "<section id=\"arrays\">\n<h2>Arrays</h2>\n<p>The FMI 3.0 variables: consecutive scalars \
+         <code>x[1]</code>..<code>x[n]</code> of the tables above are the array <code>x</code> of size n, \
+         whose value reference is that of <code>x[1]</code> in the FMI 2.0 edition (a scalar keeps its \
+         value reference); <code>time</code> is the independent variable.</p>\n<table>\n\
+         <thead><tr><th>Name</th><th>Value reference</th><th>Size</th><th>Causality</th><th>Elements</th></tr></thead>\n<tbody>\n",
+    );
+    let row = |out: &mut String, name: &str, vr: u32, size: &str, causality: &str, elements: &str| {
+        let _ = writeln!(
+            out,
+            "<tr><td class=\"name\">{}</td><td class=\"num\">{vr}</td><td class=\"num\">{size}</td><td>{causality}</td><td>{elements}</td></tr>",
+            escape(name)
+        );
+    };
+    row(out, xml3::TIME_NAME, xml3::time_vr_of(vars), "", "independent", "");
+    for v in vars3.iter().filter(|v| v.is_array) {
+        let e = &vars[v.elements()];
+        let elements = format!("<code>{}</code> .. <code>{}</code>", escape(e[0].name), escape(e[e.len() - 1].name));
+        row(out, &v.name, v.vr, &v.len.to_string(), e[0].causality.as_str(), &elements);
+    }
+    if let Some(vr) = xml3::event_indicator_vr_of(&spec.info, vars) {
+        let n = spec.info.model_exchange.map_or(0, |me| me.number_of_event_indicators);
+        row(out, xml3::EVENT_INDICATORS_NAME, vr, &n.to_string(), "local", "the event indicators (Model Exchange)");
+    }
+    out.push_str("</tbody>\n</table>\n</section>\n");
+}
+
+/// The terminals of `terminalsAndIcons/terminalsAndIcons.xml`.
+fn terminals_section(out: &mut String, f: &Fmi3Spec) {
+    if f.terminals.is_empty() {
+        return;
+    }
+    out.push_str(
+        "<section id=\"terminals\">\n<h2>Terminals</h2>\n<p>From <code>terminalsAndIcons/terminalsAndIcons.xml</code> \
+         (matching rule <code>bus</code>: a terminal connects to the terminal of the same kind of another FMU, \
+         member to member of the same name).</p>\n<table>\n\
+         <thead><tr><th>Terminal</th><th>Kind</th><th>Members</th><th>Description</th></tr></thead>\n<tbody>\n",
+    );
+    for t in f.terminals {
+        let members: Vec<String> = t.members.iter().map(|m| format!("<code>{}</code>", escape(m.variable))).collect();
+        let _ = writeln!(
+            out,
+            "<tr><td class=\"name\">{}</td><td><code>{}</code></td><td>{}</td><td>{}</td></tr>",
+            escape(t.name),
+            escape(t.kind),
+            members.join(", "),
+            escape(t.description)
+        );
+    }
+    out.push_str("</tbody>\n</table>\n</section>\n");
+}
+
+fn reference_sections(out: &mut String, spec: &FmuSpec, extras: &Extras, edition: Edition) {
     let id = escape(spec.model_identifier);
     if let Some(r) = &extras.reference {
         let _ = write!(
@@ -296,6 +451,12 @@ fn reference_sections(out: &mut String, spec: &FmuSpec, extras: &Extras) {
             dir = reference::LS_REF_DIR,
             rel = escape(&r.rel_dir),
         );
+        if let Edition::Fmi3(_) = edition {
+            out.push_str(
+                "<p>Computed with the FMI 2.0 edition, whose library this archive holds; the columns name the \
+                 array elements (<code>q[1]</code>, ...).</p>\n",
+            );
+        }
         if let Some(opt) = &r.opt {
             out.push_str("<table class=\"facts\">\n<tbody>\n");
             for line in opt.lines() {
@@ -328,7 +489,15 @@ fn reference_sections(out: &mut String, spec: &FmuSpec, extras: &Extras) {
         out.push_str("</tbody>\n</table>\n</section>\n");
     }
     out.push_str("<section id=\"limits\">\n<h2>Known limits</h2>\n<ul>\n");
-    for l in KNOWN_LIMITS {
+    let limits = match edition {
+        Edition::Fmi2 => KNOWN_LIMITS,
+        Edition::Fmi3(_) => KNOWN_LIMITS_FMI3,
+    };
+    for (i, l) in limits.iter().enumerate() {
+        let l = match edition {
+            Edition::Fmi2 if i == 0 && spec.info.model_exchange.is_some() => LIMIT_FIXED_STEPS_ME,
+            _ => l,
+        };
         let _ = writeln!(out, "<li>{l}</li>");
     }
     out.push_str("</ul>\n</section>\n");
