@@ -2,10 +2,13 @@
 # Installs what the build and the tests need on a fresh machine, idempotently:
 # - libclang (the rust-fmi crates used by the Rust tests run bindgen), via apt-get when root;
 # - the cross toolchains of the platform builds (packaging builds every .fmu for linux64,
-#   win64, win32 and darwin64): the rustup targets, Debian's mingw-w64 (both gcc), wine
-#   (64- and 32-bit: the i386 architecture and wine32), llvm (llvm-lipo), via apt-get
-#   when root; debootstrap (the older userland of scripts/old-userland.sh), via apt-get
-#   when root;
+#   aarch64-linux, win64, win32 and darwin64): the rustup targets, Debian's mingw-w64
+#   (both gcc), wine (64- and 32-bit: the i386 architecture and wine32), llvm (llvm-lipo),
+#   via apt-get when root; debootstrap (the older userland of scripts/old-userland.sh),
+#   via apt-get when root; for the aarch64-linux closed loop under qemu-user, Debian's
+#   aarch64 cross gcc and C library (gcc-aarch64-linux-gnu, libc6-dev-arm64-cross: the C
+#   master and the sysroot qemu runs it in) and qemu-user (qemu-aarch64), via apt-get when
+#   root;
 # - a Python venv in .venv with requirements.txt (also ziglang and cargo-zigbuild) and the
 #   auvcmg package (python/, editable); re-made when either file changes (scripts/venv.sh).
 # Sourced by the other scripts; safe to run again.
@@ -36,7 +39,7 @@ fi
 # (The functions between "decisions:" and "end of decisions" are tested on fake PATHs by
 # packaging/tests/platforms.rs.)
 # decisions:
-rust_targets="x86_64-pc-windows-gnu i686-pc-windows-gnu x86_64-apple-darwin aarch64-apple-darwin"
+rust_targets="aarch64-unknown-linux-gnu x86_64-pc-windows-gnu i686-pc-windows-gnu x86_64-apple-darwin aarch64-apple-darwin"
 missing_rust_targets() {
     local installed t
     installed="$(rustup target list --installed 2>/dev/null || true)"
@@ -61,6 +64,19 @@ missing_debs() {
         [ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)" = "install ok installed" ] || echo "$p"
     done
 }
+# qemu-user's aarch64 emulator: qemu-aarch64 (Debian's qemu-user) or qemu-aarch64-static
+# (qemu-user-static); tests/tests/platforms.rs looks for the same two names.
+find_qemu_aarch64() {
+    command -v qemu-aarch64 || command -v qemu-aarch64-static
+}
+# The Debian packages the aarch64-linux closed loop lacks: the cross gcc (by its command),
+# qemu-user (by either emulator name) and the cross C library (by its package status: it
+# has no command).
+missing_aarch64_debs() {
+    command -v aarch64-linux-gnu-gcc >/dev/null || echo gcc-aarch64-linux-gnu
+    find_qemu_aarch64 >/dev/null || echo qemu-user
+    missing_debs libc6-dev-arm64-cross
+}
 # end of decisions
 need_debs=()
 command -v x86_64-w64-mingw32-gcc >/dev/null || need_debs+=(gcc-mingw-w64-x86-64)
@@ -69,6 +85,7 @@ find_lipo >/dev/null || need_debs+=(llvm)
 command -v wine >/dev/null || need_debs+=(wine)
 command -v debootstrap >/dev/null || need_debs+=(debootstrap)
 mapfile -t -O "${#need_debs[@]}" need_debs < <(missing_debs wine64 wine32:i386)
+mapfile -t -O "${#need_debs[@]}" need_debs < <(missing_aarch64_debs)
 if [ "${#need_debs[@]}" -gt 0 ]; then
     if [ "$(id -u)" = 0 ]; then
         echo "setup: installing ${need_debs[*]} with apt-get"
@@ -77,8 +94,13 @@ if [ "${#need_debs[@]}" -gt 0 ]; then
         fi
         apt-get update -qq
         DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need_debs[@]}" >/dev/null
+        still="$(missing_aarch64_debs | tr '\n' ' ')"
+        if [ -n "$still" ]; then
+            echo "setup: installed, yet the aarch64-linux tools are still missing: $still" >&2
+            exit 1
+        fi
     else
-        echo "setup: missing ${need_debs[*]} (cross builds and Wine runs of the FMUs); install them as root" >&2
+        echo "setup: missing ${need_debs[*]} (cross builds, Wine and qemu runs of the FMUs); install them as root" >&2
         exit 1
     fi
 fi

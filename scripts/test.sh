@@ -39,7 +39,7 @@ step "cargo clippy"
 cargo clippy --workspace --all-targets --release -- -D warnings
 step "cargo clippy (fuzz workspace, nightly)"
 (cd fuzz && cargo +nightly clippy --all-targets -- -D warnings)
-step "packaging (linux64, win64, win32, darwin64)"
+step "packaging (FMI 2.0 and FMI 3.0 archives: linux64, aarch64-linux, win64, win32, darwin64)"
 cargo run --release -q -p packaging
 step "fmpy validate"
 for fmu in target/fmu/*.fmu; do

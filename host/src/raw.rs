@@ -56,6 +56,8 @@ fn platform() -> (&'static str, &'static str) {
         ("macos", _) => ("darwin64", "dylib"),
         ("windows", "x86") => ("win32", "dll"),
         ("windows", _) => ("win64", "dll"),
+        // `linux64` is x86_64 only; the archives carry the arm64 library in `aarch64-linux`.
+        ("linux", "aarch64") => ("aarch64-linux", "so"),
         _ => ("linux64", "so"),
     }
 }
