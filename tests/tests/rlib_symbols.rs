@@ -1,4 +1,5 @@
-//! The model crates as rlibs carry no unmangled `fmi2*` symbols, so a binary may link both.
+//! The model crates as rlibs carry no unmangled `fmi2*` or `fmi3*` symbols, so a binary may
+//! link both.
 //!
 //! Both crates define their C ABI with `fmu_runtime::export_fmi2!(Model, unmangled_if =
 //! feature = "export-symbols")`; only the packaged cdylib is built with that feature
@@ -21,7 +22,7 @@ use ftceso_smc_controller::fmi2_exports as controller;
 use object::{Object, ObjectSymbol};
 
 /// Addresses of a few functions of each crate, used at run time so that they are linked.
-fn addresses() -> [(&'static str, usize, usize); 3] {
+fn addresses() -> [(&'static str, usize, usize); 4] {
     let (pi, ci): (Instantiate, Instantiate) = (plant::fmi2Instantiate, controller::fmi2Instantiate);
     let (pg, cg): (GetReal, GetReal) = (plant::fmi2GetReal, controller::fmi2GetReal);
     let (pd, cd): (DoStep, DoStep) = (plant::fmi2DoStep, controller::fmi2DoStep);
@@ -29,6 +30,11 @@ fn addresses() -> [(&'static str, usize, usize); 3] {
         ("fmi2Instantiate", pi as usize, ci as usize),
         ("fmi2GetReal", pg as usize, cg as usize),
         ("fmi2DoStep", pd as usize, cd as usize),
+        (
+            "fmi3GetFloat64",
+            auv_cmg_plant::fmi3_exports::fmi3GetFloat64 as usize,
+            ftceso_smc_controller::fmi3_exports::fmi3GetFloat64 as usize,
+        ),
     ]
 }
 
@@ -69,7 +75,7 @@ fn each_crates_instantiate_runs_its_own_model() {
 }
 
 #[test]
-fn this_binary_defines_no_unmangled_fmi2_symbol() {
+fn this_binary_defines_no_unmangled_fmi2_or_fmi3_symbol() {
     let exe = std::env::current_exe().expect("current_exe");
     let bytes = std::fs::read(&exe).unwrap_or_else(|e| panic!("read {}: {e}", exe.display()));
     let file = object::File::parse(&*bytes).expect("parse the test binary");
@@ -79,13 +85,22 @@ fn this_binary_defines_no_unmangled_fmi2_symbol() {
         .filter(|s| s.is_definition())
         .filter_map(|s| s.name().ok())
         .collect();
-    let unmangled: Vec<&str> =
-        names.iter().copied().filter(|n| n.strip_prefix('_').unwrap_or(n).starts_with("fmi2")).collect();
-    assert!(unmangled.is_empty(), "unmangled fmi2* symbols from the model rlibs: {unmangled:?}");
+    let unmangled: Vec<&str> = names
+        .iter()
+        .copied()
+        .filter(|n| {
+            let n = n.strip_prefix('_').unwrap_or(n);
+            n.starts_with("fmi2") || n.starts_with("fmi3")
+        })
+        .collect();
+    assert!(unmangled.is_empty(), "unmangled fmi2* or fmi3* symbols from the model rlibs: {unmangled:?}");
     // Not vacuous: the symbol table is there and holds the crates' (mangled) functions.
     for krate in ["auv_cmg_plant", "ftceso_smc_controller"] {
         let found = names.iter().any(|n| n.contains(krate) && n.contains("fmi2_exports") && n.contains("fmi2GetReal"));
         assert!(found, "no mangled {krate}::fmi2_exports::fmi2GetReal in the symbol table of {}", exe.display());
+        let found3 =
+            names.iter().any(|n| n.contains(krate) && n.contains("fmi3_exports") && n.contains("fmi3GetFloat64"));
+        assert!(found3, "no mangled {krate}::fmi3_exports::fmi3GetFloat64 in the symbol table of {}", exe.display());
     }
-    assert_eq!(addresses().len(), 3);
+    assert_eq!(addresses().len(), 4);
 }
