@@ -4,9 +4,12 @@
 #
 #   scripts/fuzz.sh [seconds per target, default 60] [target ...]
 #
-# Targets (default: all): fmi_calls_plant, fmi_calls_controller (random FMI call
-# sequences), deserialize_plant, deserialize_controller (random bytes to
-# fmi2DeSerializeFMUstate). Inputs are read from fuzz/seeds/<target>/ (named seeds: real
+# Targets (default: all): fmi_calls_plant, fmi_calls_controller (random FMI 2.0 call
+# sequences), fmi3_calls_plant, fmi3_calls_controller (random FMI 3.0 call sequences, with
+# a shadow of the state machine: Co-Simulation and, for the plant, Model Exchange),
+# deserialize_plant, deserialize_controller (random bytes to fmi2DeSerializeFMUstate; the
+# FMI 3.0 deserialization is the same code with the FMI 3.0 token, and the fmi3 targets
+# round-trip, corrupt and cross states). Inputs are read from fuzz/seeds/<target>/ (named seeds: real
 # serialized states, regression inputs and call sequences written by
 # `cargo run --manifest-path fuzz/Cargo.toml --example make_seeds`) and from the minimised
 # corpus fuzz/corpus/<target>/; neither is written: new inputs go to
@@ -34,7 +37,7 @@ seconds="${1:-60}"
 shift || true
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-    targets=(fmi_calls_plant fmi_calls_controller deserialize_plant deserialize_controller)
+    targets=(fmi_calls_plant fmi_calls_controller fmi3_calls_plant fmi3_calls_controller deserialize_plant deserialize_controller)
 fi
 
 if ! cargo +nightly fuzz --version >/dev/null 2>&1; then

@@ -5,7 +5,7 @@
 #             records the tallies it prints (rows, calls, instances, recoveries, the outcomes
 #             of the absurd values);
 #   valgrind  bash scripts/valgrind.sh: memcheck's summary (about 75 s under valgrind);
-#   fuzz      bash scripts/fuzz.sh $FUZZ_SECONDS (default 45; 4 targets): the per-target summary.
+#   fuzz      bash scripts/fuzz.sh $FUZZ_SECONDS (default 45; 6 targets): the per-target summary.
 # Each part's output is kept in $CARGO_TARGET_DIR/reliability/<part>.out (default
 # target/reliability/) and written into the part's generated block of the document.
 #

@@ -6,9 +6,10 @@
 # bit for bit against linux64; the linux64 closed loop in a debootstrapped Debian bullseye
 # userland (glibc 2.31), bit for bit; the checks of every platform's library in the archives),
 # fmpy validate, the Python tests, valgrind memcheck, and the fuzz targets for a bounded
-# time.
+# time. (fmi-sim is not in the suite: building it takes about 20 minutes; docs/FMI3.md
+# gives its command, tests/python/fmi_sim_check.py.)
 #
-#   FUZZ_SECONDS=45   seconds per fuzz target (4 targets); 0 skips the fuzz run (not the
+#   FUZZ_SECONDS=45   seconds per fuzz target (6 targets); 0 skips the fuzz run (not the
 #                     fuzz workspace's fmt and clippy)
 #
 # The fuzz run needs the nightly toolchain (rustup) and cargo-fuzz; cargo-fuzz is
@@ -42,7 +43,7 @@ step "cargo clippy (fuzz workspace, nightly)"
 step "packaging (FMI 2.0 and FMI 3.0 archives: linux64, aarch64-linux, win64, win32, darwin64)"
 cargo run --release -q -p packaging
 step "fmpy validate"
-for fmu in target/fmu/*.fmu; do
+for fmu in target/fmu/*.fmu target/fmu/fmi3/*.fmu; do
     "$root/.venv/bin/fmpy" validate "$fmu"
 done
 step "older userland (debootstrap of Debian bullseye, once per target directory)"
@@ -58,6 +59,6 @@ if [ "$fuzz_seconds" != 0 ]; then
         step "installing cargo-fuzz $cargo_fuzz_version"
         cargo install cargo-fuzz --version "$cargo_fuzz_version" --locked
     fi
-    step "fuzzing: 4 targets x $fuzz_seconds s (fails on a crash or a changed tracked file)"
+    step "fuzzing: 6 targets x $fuzz_seconds s (fails on a crash or a changed tracked file)"
     bash scripts/fuzz.sh "$fuzz_seconds"
 fi

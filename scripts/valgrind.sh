@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # Valgrind memcheck over both packaged FMUs driven through their C ABI only
-# (host/src/bin/closed_loop_c_abi.rs): the Case 1 closed loop, 1000 instantiate/free
-# cycles of each FMU and 1000 FMU state save/serialize/deserialize/restore/free cycles of
-# each. Fails on any memcheck error and on any definitely lost byte.
+# (host/src/bin/closed_loop_c_abi.rs), first through the fmi2* symbols, then through the
+# fmi3* symbols of the same libraries (the library of target/fmu/<Model>.fmu is the one of
+# the FMI 3.0 archive): the Case 1 closed loop (in FMI 3.0 on arrays, bit-identical to FMI
+# 2.0 at every step), 1000 instantiate/free cycles of each FMU (FMI 3.0: 100, Co-Simulation
+# for both, Model Exchange too for the plant) and 1000 FMU state
+# save/serialize/deserialize/restore/free cycles of each, per standard. Fails on any
+# memcheck error and on any definitely lost byte.
 #
 #   scripts/valgrind.sh [closed_loop_c_abi arguments, e.g. --seconds 5 --cycles 1000]
 #
@@ -27,7 +31,9 @@ mkdir -p "$target/valgrind"
 log="$target/valgrind/closed_loop_c_abi.log"
 args=("$@")
 if [ ${#args[@]} -eq 0 ]; then
-    args=(--seconds 5 --step 0.001 --cycles 1000 --state-cycles 1000)
+    # FMI 3.0 instantiations render the FMI 3.0 model description for the token, which is
+    # slow under valgrind: 100 cycles each (about 25 s) instead of 1000 (about 4 min).
+    args=(--seconds 5 --step 0.001 --cycles 1000 --cycles3 100 --state-cycles 1000)
 fi
 echo "== valgrind memcheck: closed_loop_c_abi ${args[*]}"
 status=0

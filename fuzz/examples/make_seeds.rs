@@ -9,7 +9,11 @@
 //!   a non-zero stop time without the stop-time flag, a non-zero model state without the
 //!   model flag, StepComplete without a model;
 //! - `fmi_calls_<fmu>/<name>.bin`: call sequences in the encoding of
-//!   `fuzz_support::fmi_calls` (a full life cycle with FMU states, misuse, two instances).
+//!   `fuzz_support::fmi_calls` (a full life cycle with FMU states, misuse, two instances);
+//! - `fmi3_calls_<fmu>/<name>.bin`: FMI 3.0 call sequences in the encoding of
+//!   `fuzz_support::fmi3::fmi3_calls` (a Co-Simulation life cycle on arrays with FMU
+//!   states, the Model Exchange life cycle with an integration, misuse, two instances and
+//!   their states crossed).
 //!
 //! ```text
 //! cargo run --manifest-path fuzz/Cargo.toml --example make_seeds -- fuzz/seeds
@@ -191,6 +195,247 @@ fn sequences() -> Vec<(&'static str, Vec<u8>)> {
     vec![("lifecycle", lifecycle), ("misuse", misuse), ("two-instances", two)]
 }
 
+/// FMI 3.0 call sequences, in the encoding of `fuzz_support::fmi3::fmi3_calls` (one opcode
+/// byte, then its arguments; see `Session3::op`). `boolean` names a Boolean variable of the
+/// model (an FMI 3.0 name).
+fn sequences3<M: Model>(boolean: &str) -> Vec<(&'static str, Vec<u8>)> {
+    const INST: u8 = 0;
+    const FREE: u8 = 1;
+    const ENTER: u8 = 2;
+    const EXIT: u8 = 3;
+    const TERM: u8 = 4;
+    const RESET: u8 = 5;
+    const SET_F64: u8 = 6;
+    const GET_F64: u8 = 7;
+    const BOOL: u8 = 8;
+    const OTHER: u8 = 9;
+    const STEP: u8 = 10;
+    const GET_STATE: u8 = 11;
+    const SET_STATE: u8 = 12;
+    const FREE_STATE: u8 = 13;
+    const SERIALIZE: u8 = 14;
+    const DESERIALIZE: u8 = 15;
+    const LOGGING: u8 = 16;
+    const ME: u8 = 17;
+    const CAPS: u8 = 20;
+    const FMI2: u8 = 21;
+    const CROSS: u8 = 22;
+    const STEPS: u8 = 23;
+    const EULER: u8 = 24;
+    const VERSION: u8 = 25;
+    let vars3 = fmu_runtime::vars::variables3(M::variables());
+    // A value reference by position in the FMI 3.0 variables: selector 0, then the index.
+    let var = |name: &str| {
+        let i = vars3.iter().position(|v| v.name == name).unwrap_or_else(|| panic!("no FMI 3 variable {name}"));
+        [0u8, (i & 0xff) as u8, (i >> 8) as u8]
+    };
+    let blen = vars3.iter().find(|v| v.name == boolean).map_or(1, |v| v.len);
+    let first = vars3[0].len as u8;
+    let cat = |parts: &[&[u8]]| parts.concat();
+    let c0: &[u8] = &[0, 0];
+    let c1: &[u8] = &[0, 1];
+    let steps = |n: u8| -> Vec<u8> { [&[STEPS, 0, 0, n][..], &vec![1; n as usize]].concat() };
+    let set_first: Vec<u8> = [&[SET_F64, 0, 0, 1, 0, 0, 0, 0][..], &vec![16; first as usize], &[1, 1]].concat();
+    let lifecycle = cat(&[
+        &[INST, 0x00, 0x24],
+        &[ENTER],
+        c0,
+        &[0, 0, 0, 1, 9],
+        &set_first,
+        &[EXIT],
+        c0,
+        &steps(10),
+        &[GET_STATE],
+        c0,
+        &[1],
+        &[SERIALIZE],
+        c0,
+        &[1, 0, 1, 3],
+        &[DESERIALIZE],
+        c0,
+        &[0, 0, 0, 1],
+        &steps(5),
+        &[SET_STATE],
+        c0,
+        &[1, 1],
+        &[STEP],
+        c0,
+        &[0, 0, 1, 1, 1, 1, 1],
+        &[GET_F64],
+        c0,
+        &[2],
+        &var(&vars3[1].name),
+        &[208, 0, 1, 1],
+        &[BOOL],
+        c0,
+        &[1],
+        &var(boolean),
+        &[0, 1, 0, 1],
+        &[BOOL],
+        c0,
+        &[1],
+        &var(boolean),
+        &[&[0u8, 1, 1][..], &vec![4; blen], &[1]].concat(),
+        &[TERM],
+        c0,
+        &[RESET],
+        c0,
+        &[FREE_STATE],
+        c0,
+        &[2, 0],
+        &[FREE, 0],
+    ]);
+    let model_exchange = cat(&[
+        &[INST, 0x40, 0x04],
+        &[ENTER],
+        c0,
+        &[0, 0, 0, 0, 0],
+        &[EXIT],
+        c0,
+        &[ME],
+        c0,
+        &[1, 1, 1, 1, 1, 1, 1],
+        &[ME],
+        c0,
+        &[2],
+        &[EULER],
+        c0,
+        &[0, 1, 5],
+        &[1; 25],
+        &[ME],
+        c0,
+        &[6, 4, 1],
+        &[ME],
+        c0,
+        &[7, 4, 1],
+        &[GET_F64],
+        c0,
+        &[1, 216, 0, 1, 1],
+        &[ME],
+        c0,
+        &[0],
+        &[GET_STATE],
+        c0,
+        &[1],
+        &[SERIALIZE],
+        c0,
+        &[1, 0, 1, 3],
+        &[ME],
+        c0,
+        &[2],
+        &[SET_STATE],
+        c0,
+        &[1, 0],
+        &[ME],
+        c0,
+        &[10, 1],
+        &[FREE_STATE],
+        c0,
+        &[2, 0],
+        &[FREE, 0],
+    ]);
+    let misuse = cat(&[
+        &[INST, 0x00, 0x04],
+        &[STEP],
+        c0,
+        &[0, 0, 1, 1, 1, 1, 1],
+        &[RESET],
+        c0,
+        &[SET_F64, 0, 0, 1, 0, 0, 0, 0],
+        &vec![11; first as usize],
+        &[1, 1],
+        &[RESET],
+        c0,
+        &[SET_F64],
+        c0,
+        &[1, 192, 0, 0, 0, 16, 1, 1],
+        &[RESET],
+        c0,
+        &[FMI2],
+        c0,
+        &[7],
+        &[RESET],
+        c0,
+        &[CAPS],
+        c0,
+        &[208, 1],
+        &[RESET],
+        c0,
+        &[OTHER],
+        c0,
+        &[2, 1, 0, 0, 0, 2, 0, 1, 1, 1],
+        &[RESET],
+        c0,
+        &[ENTER],
+        c0,
+        &[0, 0, 0, 0, 0],
+        &[EXIT],
+        c0,
+        &[STEP],
+        c0,
+        &[0, 9, 1, 1, 1, 1, 1],
+        &[GET_STATE],
+        c0,
+        &[1],
+        &[SET_STATE],
+        c0,
+        &[1, 0],
+        &[SERIALIZE],
+        c0,
+        &[1, 0, 1],
+        &[RESET],
+        c0,
+        &[CROSS],
+        c0,
+        &[LOGGING],
+        c0,
+        &[1, 2, 4, 7, 1],
+        &[INST, 0x40, 0x04],
+        &[VERSION],
+        &[FREE_STATE],
+        c0,
+        &[2, 0],
+        &[FREE, 0, FREE, 0],
+    ]);
+    let two = cat(&[
+        &[INST, 0x00, 0x04, INST, 0x00, 0x05],
+        &[ENTER],
+        c0,
+        &[0, 0, 0, 0, 0],
+        &[EXIT],
+        c0,
+        &steps(8),
+        &[CROSS, 1],
+        c0,
+        c1,
+        &[STEPS],
+        c1,
+        &[4, 1, 1, 1, 1],
+        &[GET_F64],
+        c1,
+        &[1],
+        &var(&vars3[1].name),
+        &[0, 1, 1],
+        &[INST, 0x40, 0x04],
+        &[CROSS, 1],
+        c0,
+        &[0, 2],
+        &[FREE, 0, FREE, 0, FREE, 0],
+    ]);
+    // Found by the oracle of `Session3::other_types` (fmi3GetFloat32 with no value reference
+    // and nValues = 1 returned fmi3OK; fixed in `Instance::other_type3`): Initialization
+    // Mode, then fmi3GetFloat32(c, vr, 0, values, 1).
+    let other_type_nvalues =
+        cat(&[&[INST, 0x00, 0x04], &[ENTER], c0, &[0, 0, 0, 0, 0], &[OTHER], c0, &[0, 2, 200, 0, 1, 1]]);
+    vec![
+        ("lifecycle", lifecycle),
+        ("model-exchange", model_exchange),
+        ("misuse", misuse),
+        ("two-instances", two),
+        ("regress-other-type-nvalues-without-vrs", other_type_nvalues),
+    ]
+}
+
 /// The non-canonical variants of the state saved straight after instantiate (no stop
 /// time, no model), with a valid checksum. Offsets from the layout in `state.rs`.
 fn regressions<M: Model>(instantiated: &[u8]) -> Vec<(&'static str, Vec<u8>)> {
@@ -237,6 +482,14 @@ fn main() {
         }
         for (label, bytes) in sequences() {
             write(&root.join(format!("fmi_calls_{fmu}")), &format!("{label}.bin"), &bytes);
+        }
+    }
+    for (fmu, seqs) in [
+        ("plant", sequences3::<auv_cmg_plant::Plant>("stuck")),
+        ("controller", sequences3::<ftceso_smc_controller::Controller>("singular")),
+    ] {
+        for (label, bytes) in seqs {
+            write(&root.join(format!("fmi3_calls_{fmu}")), &format!("{label}.bin"), &bytes);
         }
     }
     println!("seeds written under {}", root.display());

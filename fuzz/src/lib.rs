@@ -10,7 +10,10 @@
 //! - [`deserialize`]: feeds the input to `fmi2DeSerializeFMUstate` three ways (as is, with
 //!   the checksum recomputed, and as byte patches over a real serialized state with the
 //!   checksum recomputed) and, when it is accepted, checks that it re-serializes to the
-//!   same bytes and can be restored and stepped.
+//!   same bytes and can be restored and stepped;
+//! - [`fmi3::fmi3_calls`]: the FMI 3.0 C ABI of the same FMU (`<crate>::fmi3_exports`,
+//!   [`api3!`]): call sequences checked against a shadow of each instance's state machine
+//!   (see the module).
 //!
 //! A broken invariant aborts (a crash for libFuzzer), and so does any panic (libfuzzer-sys
 //! aborts in its panic hook, before the FMU's `catch_unwind` could turn it into fmi2Fatal).
@@ -1032,3 +1035,7 @@ pub fn deserialize(api: &Api, d: &Deserializer, data: &[u8]) {
         try_deserialize(api, d, &bytes);
     }
 }
+
+// ---- target 3 ----------------------------------------------------------------------------
+
+pub mod fmi3;

@@ -11,6 +11,9 @@
 //!   ([`raw::RawFmu::load`]) or a model crate linked into the process
 //!   ([`raw::RawFmu::linked`]), one component per [`raw::RawInstance`], every call
 //!   returning its plain `fmi2Status`, NULL pointers and Model Exchange calls included;
+//! - [`raw3`]: the FMI 3.0 C ABI of the same library (all 75 `fmi3*` functions,
+//!   [`raw3::Functions3`]), a recording `fmi3LogMessageCallback`, one instance per
+//!   [`raw3::Instance3`], and the Case 1 loop on arrays ([`raw3::ClosedLoop3`]);
 //! - [`closed_loop`]: the one C-ABI closed loop of both FMUs ([`closed_loop::ClosedLoop`],
 //!   the master of `python/auvcmg/loop.py`, timed by the benches) and [`closed_loop::run_with`]
 //!   with parameters, hooks and recording, for the memory, concurrency, platform and fault
@@ -28,6 +31,9 @@
 //!   used by `study`;
 //! - [`sim`]: import through the `fmi` crate, value references by name, and a fixed-step
 //!   co-simulation loop (a second, independent import for the lifecycle tests);
+//! - [`sim3`]: the FMI 3.0 editions through the `fmi` crate's FMI 3.0 import (variables,
+//!   elements of arrays by the FMI 2.0 names, start values, Co-Simulation instances), for
+//!   `cross_master`;
 //! - [`recording`]: a recording `fmi2CallbackLogger` (C, see `src/c/`) and a capture of the
 //!   `fmi` crate's own logger;
 //! - [`md`]: the variables of a model description with every attribute (min, max, ...),
@@ -35,7 +41,7 @@
 //! - [`fmu_state`]: the FMU-state suite of a model (save/restore, serialization, refused
 //!   arguments), one generic function the model crates' tests call.
 //!
-//! `unsafe` is in [`table`], [`raw`] and [`recording`] only: everything else calls the FMUs
+//! `unsafe` is in [`table`], [`raw`], [`raw3`] and [`recording`] only: everything else calls the FMUs
 //! through [`raw::RawInstance`]'s safe methods.
 //!
 //! Binaries: `campaign-master` (one campaign run: a request on stdin, the records on
@@ -57,7 +63,9 @@ pub mod metrics;
 pub mod native;
 pub mod paths;
 pub mod raw;
+pub mod raw3;
 pub mod recording;
 pub mod sim;
+pub mod sim3;
 pub mod table;
 pub mod wiring;

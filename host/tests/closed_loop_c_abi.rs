@@ -1,5 +1,5 @@
 //! The valgrind workload (`closed_loop_c_abi`, run by `scripts/valgrind.sh`) in a short
-//! version, so that it keeps working: it exits 0 and reports every part.
+//! version, so that it keeps working: it exits 0 and reports every part, FMI 2.0 and FMI 3.0.
 
 use std::process::Command;
 
@@ -16,7 +16,18 @@ fn closed_loop_c_abi_runs_every_part() {
     for id in ["AuvCmgPlant", "FtcesoSmcController"] {
         assert!(stdout.contains(&format!("{id}: 12 instantiate/free cycles")), "{stdout}");
         assert!(stdout.contains(&format!("{id}: 12 FMU state get/serialize/deserialize/set/free cycles")), "{stdout}");
+        assert!(stdout.contains(&format!("{id}: 12 FMI 3 Co-Simulation instantiate/free cycles")), "{stdout}");
+        assert!(
+            stdout.contains(&format!("{id}: 12 FMI 3 FMU state get/serialize/deserialize/set/free cycles")),
+            "{stdout}"
+        );
     }
+    assert!(stdout.contains("AuvCmgPlant: 12 FMI 3 Model Exchange instantiate/free cycles"), "{stdout}");
+    assert!(
+        stdout
+            .contains("closed loop Case 1 through FMI 3.0 (arrays): 200 steps, bit-identical to FMI 2.0 at every step"),
+        "{stdout}"
+    );
 }
 
 #[test]

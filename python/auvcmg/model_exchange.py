@@ -88,8 +88,9 @@ def _n_steps(stop, h):
 def run_cs(signals: np.ndarray, stop: float, h: float, start_values: Optional[dict] = None,
            outputs: Sequence[str] = STATES, fmu=None) -> Run:
     """The Co-Simulation plant with communication step h (row i of `signals` held over
-    [t_i, t_i + h]; its times must be the grid i*h); outputs after every step."""
-    from fmpy import simulate_fmu
+    [t_i, t_i + h]; its times must be the grid i*h); outputs after every step. Either FMI
+    edition (`fmu`: an FMI 3.0 archive too, `auvcmg.editions`)."""
+    from .editions import simulate_fmu
 
     n = _n_steps(stop, h)
     started = time.perf_counter()
@@ -107,8 +108,9 @@ def run_me(signals: np.ndarray, stop: float, output_interval: float, solver: str
            fmu=None) -> Run:
     """The Model Exchange plant in fmpy's `solver` ("CVode": BDF, `rtol`, atol = rtol * nominals;
     "Euler": one forward-Euler step per output interval, so the interval is the step) on the zero-
-    order hold of `signals` (`held`), from 0 to stop; samples on the grid k * output_interval."""
-    from fmpy import simulate_fmu
+    order hold of `signals` (`held`), from 0 to stop; samples on the grid k * output_interval.
+    Either FMI edition (`auvcmg.editions`)."""
+    from .editions import simulate_fmu
 
     n = _n_steps(stop, output_interval)
     stair = held(signals)

@@ -10,3 +10,5 @@ TARGET = Path(os.environ.get("CARGO_TARGET_DIR") or ROOT / "target")
 if not TARGET.is_absolute():
     TARGET = ROOT / TARGET
 FMU_DIR = TARGET / "fmu"
+# The FMI 3.0 editions of the two FMUs (same file names), written by packaging beside them.
+FMU3_DIR = FMU_DIR / "fmi3"

@@ -243,6 +243,9 @@ macro_rules! getter3 {
 
 macro_rules! setter3 {
     ($fname:ident, $func:expr, $ty:expr, $t:ty, $conv:expr) => {
+        setter3!($fname, $func, $ty, $t, stringify!($t), $conv);
+    };
+    ($fname:ident, $func:expr, $ty:expr, $t:ty, $cname:expr, $conv:expr) => {
         /// # Safety
         /// `c` as in [`with_instance_of`]; `vr` NULL or `nvr` readable value references,
         /// `values` NULL or `n_values` readable elements.
@@ -258,7 +261,7 @@ macro_rules! setter3 {
             unsafe {
                 with_instance_of::<M>(S3, c, F, |inst| {
                     let vrs = array_arg!(inst, F, slice(vr, nvr), "valueReferences", "fmi3ValueReference");
-                    let vals = array_arg!(inst, F, slice(values, n_values), "values", stringify!($t));
+                    let vals = array_arg!(inst, F, slice(values, n_values), "values", $cname);
                     let conv: fn($t) -> f64 = $conv;
                     inst.set3(F, $ty, vrs, n_values, |i| conv(vals[i]))
                 })
@@ -272,12 +275,18 @@ getter3!(get_int32_3, Func::GetInteger, VarType::Integer, fmi3Int32, |v| v as i3
 getter3!(get_boolean3, Func::GetBoolean, VarType::Boolean, fmi3Boolean, |v| v != 0.0);
 setter3!(set_float64_3, Func::SetReal, VarType::Real, fmi3Float64, |v| v);
 setter3!(set_int32_3, Func::SetInteger, VarType::Integer, fmi3Int32, f64::from);
-setter3!(set_boolean3, Func::SetBoolean, VarType::Boolean, fmi3BooleanByte, |b| if b != 0 { 1.0 } else { 0.0 });
+// The C type in messages is fmi3Boolean: the bytes are read as fmi3BooleanByte only so
+// that any non-zero byte a C host passes is a true value.
+setter3!(set_boolean3, Func::SetBoolean, VarType::Boolean, fmi3BooleanByte, "fmi3Boolean", |b| if b != 0 {
+    1.0
+} else {
+    0.0
+});
 
 /// The getters and setters of the types without variables here (`fmi3GetFloat32`,
 /// `fmi3SetInt8`, ..., `fmi3GetString`, `fmi3GetBinary`, `fmi3GetClock` and their
 /// setters): every pointer is checked like any array, nothing is read or written, an
-/// empty request succeeds and any other is refused.
+/// empty request (no value reference, `nValues` = 0) succeeds and any other is refused.
 ///
 /// # Safety
 /// `c` as in [`with_instance_of`]; `vr` NULL or `nvr` readable value references; `values`
@@ -312,7 +321,7 @@ pub unsafe fn other_type3<M: Model>(
                     );
                 }
             }
-            inst.other_type3(f, ty, vrs)
+            inst.other_type3(f, ty, vrs, n_values)
         })
     }
 }

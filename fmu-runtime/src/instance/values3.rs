@@ -283,24 +283,44 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.expand(f, ty, vrs, n_values, false) {
             return s;
         }
+        // Every value is checked here first, so that a refusal names the FMI 3.0 value
+        // reference and the position in `values` (the FMI 2.0 check below would name the
+        // table index of an element, which is no FMI 3.0 value reference).
+        let mut at = 0;
+        for (j, &vr) in vrs.iter().enumerate() {
+            let n = self.layout3().len_at[vr as usize] as usize;
+            for v in &M::variables()[vr as usize..vr as usize + n] {
+                if let Err(msg) = self.check_set(v, get(at)) {
+                    return self.fail(f, &format!("valueReferences[{j}] = {vr}, values[{at}]: {msg}"));
+                }
+                at += 1;
+            }
+        }
         let idx = std::mem::take(&mut self.layout3_mut().idx);
         let status = self.set_values(f, ty, &idx, get);
         self.layout3_mut().idx = idx;
         status
     }
 
-    /// The getters and setters of the types without variables here: an empty request
-    /// succeeds, any other is refused with the variable's actual type.
-    pub fn other_type3(&mut self, f: Func, ty: OtherType, vrs: &[u32]) -> Status {
+    /// The getters and setters of the types without variables here: an empty request with
+    /// `nValues` = 0 succeeds, any other is refused with the variable's actual type.
+    pub fn other_type3(&mut self, f: Func, ty: OtherType, vrs: &[u32], n_values: usize) -> Status {
         if let Err(s) = self.guard(f) {
             return s;
         }
         match vrs.first() {
-            None => Status::Ok,
+            None if n_values == 0 => Status::Ok,
+            None => self.fail(f, &format!("nValues = {n_values}, but the 0 value references name 0 values")),
             Some(&vr) => {
+                let l = self.layout3();
                 let what = match M::variables().get(vr as usize) {
-                    _ if vr == self.layout3().time_vr => "the Float64 variable time".to_string(),
-                    _ if self.layout3().z.is_some_and(|(z, _)| z == vr) => "the Float64 variable z".to_string(),
+                    _ if vr == l.time_vr => "the Float64 variable time".to_string(),
+                    _ if l.z.is_some_and(|(z, _)| z == vr) => "the Float64 variable z".to_string(),
+                    Some(_) if l.len_at[vr as usize] == 0 => format!(
+                        "no value reference of this FMU's FMI 3.0 model description (it is an element of the array {}, whose value reference is {})",
+                        self.name3(l.owner[vr as usize]),
+                        l.owner[vr as usize]
+                    ),
                     Some(v) => {
                         format!("the {} variable {}", type3(v.ty), self.name3(self.layout3().owner[vr as usize]))
                     }
@@ -406,7 +426,51 @@ impl<M: Model> Instance<M> {
         let Some(k) = self.expand_all(F, knowns, "knowns", seed.len(), "nSeed") else {
             return Status::Error;
         };
+        // The FMI 2.0 code below checks the same again, but its messages name table indices
+        // (`vUnknown_ref[i]`, `dvKnown[j]`); these name the FMI 3.0 arguments.
+        if let Some(msg) = self.derivative_refusal3(unknowns, knowns, seed) {
+            return self.fail(F, &msg);
+        }
         self.get_directional_derivative(&u, &k, seed, sensitivity)
+    }
+
+    /// Why a directional derivative of these FMI 3.0 arguments is refused, if it is: the
+    /// Unknowns are outputs (and, in Model Exchange, state derivatives), the Knowns inputs
+    /// (and, in Model Exchange after initialization, continuous states), the seed finite.
+    fn derivative_refusal3(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> Option<String> {
+        let vars = M::variables();
+        let me = self.interface == Interface::ModelExchange;
+        for (j, &vr) in unknowns.iter().enumerate() {
+            let v = &vars[vr as usize];
+            if !(v.causality == Causality::Output || (me && v.derivative_of.is_some())) {
+                return Some(format!(
+                    "unknowns[{j}] = {vr} is the {} variable {}, not an output{} (the Unknowns of a directional derivative)",
+                    v.causality.as_str(),
+                    self.name3(vr),
+                    if me { " or a state derivative" } else { "" }
+                ));
+            }
+        }
+        for (j, &vr) in knowns.iter().enumerate() {
+            let v = &vars[vr as usize];
+            let state = self.layout.states.contains(&vr);
+            if v.causality == Causality::Input || (state && self.mode != Mode::InitializationMode) {
+                continue;
+            }
+            let allowed = match (self.interface, self.mode) {
+                (_, Mode::InitializationMode) => {
+                    "inputs in Initialization Mode (derivatives with respect to parameters are not provided)"
+                }
+                (Interface::ModelExchange, _) => "inputs and continuous states",
+                (Interface::CoSimulation, _) => "inputs (in Co-Simulation)",
+            };
+            return Some(format!(
+                "knowns[{j}] = {vr} is the {} variable {}; the Knowns are {allowed}",
+                v.causality.as_str(),
+                self.name3(vr)
+            ));
+        }
+        seed.iter().position(|x| !x.is_finite()).map(|i| format!("seed[{i}] = {} is not finite", seed[i]))
     }
 
     /// The table indices of Float64 variables given by FMI 3.0 value reference (for the

@@ -4,7 +4,7 @@
 //! ```text
 //! cross_master --case target/fmu/cases/Case1.json --scheme gauss-seidel|jacobi|sequential-plant-first
 //!              --out OUT.csv [--stop T] [--h H] [--every K] [--columns plant.q[1],controller.tau_d[1],...]
-//!              [--time-grid float|ns] [--plant PATH.fmu] [--controller PATH.fmu]
+//!              [--time-grid float|ns] [--fmi3] [--plant PATH.fmu] [--controller PATH.fmu]
 //! ```
 //!
 //! `--stop`/`--h` default to the case's `stop_time`/`step_size`; a row is written at `t = 0`,
@@ -12,6 +12,13 @@
 //! `controller.<name>` (default: `master::DEFAULT_COLUMNS`), values printed like `%.17g`.
 //! `--time-grid ns` computes the communication points as libcosim does (integer nanoseconds,
 //! see `master::TimeGrid`); the default is `t_i = i * h` in floating point.
+//!
+//! Either FMI edition: each archive is imported with the `fmi` crate's import of the
+//! edition its `fmiVersion` names (`fmi::fmi2`, or `fmi::fmi3` through `fmu_host::sim3`,
+//! which says how fmi 0.8 is given the FMI 3.0 model descriptions); `--fmi3` makes the
+//! default archives the FMI 3.0 editions of `target/fmu/fmi3/`. The loop, the schemes and
+//! the columns are the same for both (`master::run_sides`): names are the FMI 2.0 element
+//! names (`plant.q[1]`), an FMI 3.0 array is read and written whole.
 //!
 //! An independent witness on purpose: its loops are written against the `fmi` crate (rust-fmi)
 //! and share no code with the closed loops of this crate ([`fmu_host::closed_loop::ClosedLoop`],
@@ -25,10 +32,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use fmu_host::paths;
-use fmu_host::sim::Fmu;
 
 const USAGE: &str = "usage: cross_master --case CASE.json --scheme gauss-seidel|jacobi|sequential-plant-first \
-                     --out OUT.csv [--stop T] [--h H] [--every K] [--columns A,B,...] [--time-grid float|ns] [--plant P.fmu] [--controller C.fmu]";
+                     --out OUT.csv [--stop T] [--h H] [--every K] [--columns A,B,...] [--time-grid float|ns] [--fmi3] [--plant P.fmu] [--controller C.fmu]";
 
 fn number(flag: &str, v: Option<String>) -> Result<f64, String> {
     let v = v.ok_or_else(|| format!("{flag} needs a value"))?;
@@ -40,6 +46,7 @@ fn main_inner() -> Result<(), String> {
     let (mut case, mut scheme, mut out, mut stop, mut h, mut every, mut columns, mut plant, mut controller) =
         (None, None, None, None, None, 1usize, None, None, None);
     let mut grid = master::TimeGrid::Float;
+    let mut fmi3 = false;
     while let Some(a) = it.next() {
         match a.as_str() {
             "--case" => case = it.next().map(PathBuf::from),
@@ -61,6 +68,7 @@ fn main_inner() -> Result<(), String> {
                     other => return Err(format!("--time-grid {other:?}: expected float or ns")),
                 }
             }
+            "--fmi3" => fmi3 = true,
             "--plant" => plant = it.next().map(PathBuf::from),
             "--controller" => controller = it.next().map(PathBuf::from),
             "-h" | "--help" => {
@@ -78,10 +86,25 @@ fn main_inner() -> Result<(), String> {
     let h = h.unwrap_or(case.step_size);
     let steps = fmu_host::sim::steps(stop.unwrap_or(case.stop_time), h)?;
     let columns = columns.unwrap_or_else(master::default_columns);
-    let plant = Fmu::from_path(&plant.unwrap_or_else(|| paths::require_fmu("AuvCmgPlant")));
-    let controller = Fmu::from_path(&controller.unwrap_or_else(|| paths::require_fmu("FtcesoSmcController")));
+    let packaged = |id: &str| {
+        if fmi3 { paths::fmu_dir().join("fmi3").join(format!("{id}.fmu")) } else { paths::require_fmu(id) }
+    };
+    let load = |p: Option<PathBuf>, id: &str| -> Result<master::Edition, String> {
+        let loaded = master::Edition::load(&p.unwrap_or_else(|| packaged(id)))?;
+        if let master::Edition::Fmi3(f) = &loaded
+            && let Some(e) = &f.refused
+        {
+            eprintln!(
+                "cross_master: {id}: fmi-schema refused the FMI 3.0 model description ({e}); given it without {:?} on Float64 variables (fmu_host::sim3)",
+                fmu_host::sim3::REFUSED_FLOAT64_ATTRIBUTES
+            );
+        }
+        Ok(loaded)
+    };
+    let plant = load(plant, "AuvCmgPlant")?;
+    let controller = load(controller, "FtcesoSmcController")?;
     let run = master::Run { case: &case, scheme, grid, h, steps, every, columns: &columns, instance_suffix: "" };
-    let rec = master::run(&plant, &controller, &run)?;
+    let rec = master::run_editions(&plant, &controller, &run)?;
     std::fs::write(&out, rec.to_csv()).map_err(|e| format!("write {}: {e}", out.display()))?;
     Ok(())
 }

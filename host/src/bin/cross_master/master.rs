@@ -20,12 +20,22 @@
 //! Initialization is the same for all three: parameters before Initialization Mode, then
 //! in Initialization Mode the controller gets the plant's outputs and the plant gets the
 //! controller's command, and once more after both left Initialization Mode.
+//!
+//! Both FMI editions, through one loop ([`run_sides`]) and one adapter per edition
+//! ([`Slave`]: [`Side`] on `fmi::fmi2`, [`Side3`] on `fmi::fmi3` via `fmu_host::sim3`),
+//! plant and controller each of either edition ([`run_editions`]). Names are the FMI 2.0
+//! element names (`q[1]`); an FMI 3.0 array is read with one `fmi3GetFloat64` of all its
+//! values and written whole (`tests/tests/fmi3_fmi_crate_master.rs` compares the FMI 3.0
+//! loop with the C-ABI FMI 2.0 loop bit for bit).
 
 use std::collections::BTreeMap;
 
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
+use fmi::fmi3::instance::InstanceCS as InstanceCS3;
+use fmi::fmi3::{CoSimulation as _, Common as Common3, Fmi3Error, Fmi3Res, GetSet as _};
 use fmu_host::sim::{Fmu, time_at};
+use fmu_host::sim3::{Access, Fmu3};
 
 /// Plant outputs wired to the controller inputs of the same names (docs/SYSTEMS.md).
 pub const PLANT_TO_CONTROLLER: &[(&str, usize)] = &[("q", 4), ("nu1", 3), ("nu2", 3), ("delta", 4)];
@@ -341,13 +351,40 @@ fn ok(what: &str, r: Result<Fmi2Res, Fmi2Error>) -> Result<(), String> {
     }
 }
 
-struct Side {
+fn ok3(what: &str, r: Result<Fmi3Res, Fmi3Error>) -> Result<(), String> {
+    match r {
+        Ok(Fmi3Res::OK) => Ok(()),
+        other => Err(format!("{what} returned {other:?}")),
+    }
+}
+
+/// One FMU instance of either FMI edition, as [`run`] drives it, by the FMI 2.0 names
+/// (`q[1]`): FMI 2.0 through `fmi::fmi2` ([`Side`]), FMI 3.0 through `fmi::fmi3`
+/// ([`Side3`], an array read or written whole in one call). The exchange schemes, the
+/// records and the order of the calls are [`run`]'s, the same for both.
+pub trait Slave {
+    /// The calls that read or write `names`.
+    fn access(&self, names: &[String]) -> Result<Access, String>;
+    /// Set-up of the experiment from 0 to `stop`, the parameters `(name, value)`, and
+    /// Initialization Mode (FMI 2.0: `fmi2SetupExperiment`, `fmi2SetReal`,
+    /// `fmi2EnterInitializationMode`; FMI 3.0: `fmi3SetFloat64` of the whole arrays,
+    /// `fmi3EnterInitializationMode(0, stop)`).
+    fn enter_initialization(&mut self, stop: f64, params: &[(String, f64)]) -> Result<(), String>;
+    fn exit_initialization(&mut self, who: &str) -> Result<(), String>;
+    fn get(&mut self, a: &Access, out: &mut [f64]) -> Result<(), String>;
+    fn set(&mut self, a: &Access, values: &[f64]) -> Result<(), String>;
+    fn do_step(&mut self, who: &str, t: f64, h: f64) -> Result<(), String>;
+    fn terminate(&mut self, who: &str) -> Result<(), String>;
+}
+
+/// An FMI 2.0 instance.
+pub struct Side {
     inst: InstanceCS,
     vr: BTreeMap<String, u32>,
 }
 
 impl Side {
-    fn new(fmu: &Fmu, name: &str) -> Side {
+    pub fn new(fmu: &Fmu, name: &str) -> Side {
         let vr = fmu.model_description().get_model_variables().map(|v| (v.name.clone(), v.value_reference)).collect();
         Side { inst: fmu.instantiate(name), vr }
     }
@@ -355,41 +392,170 @@ impl Side {
     fn vrs(&self, names: &[String]) -> Result<Vec<u32>, String> {
         names.iter().map(|n| self.vr.get(n).copied().ok_or_else(|| format!("no variable {n}"))).collect()
     }
-
-    fn get(&mut self, vrs: &[u32], buf: &mut [f64]) -> Result<(), String> {
-        ok("fmi2GetReal", self.inst.get_real(vrs, buf))
-    }
-
-    fn set(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), String> {
-        ok("fmi2SetReal", self.inst.set_real(vrs, values))
-    }
 }
 
-/// Runs the closed loop of `plant` and `controller` (the packaged FMUs) as `run` says.
-pub fn run(plant: &Fmu, controller: &Fmu, run: &Run<'_>) -> Result<Recording, String> {
-    let (h, n) = (run.h, run.steps);
-    let stop = time_at(0.0, h, n);
-    let mut p = Side::new(plant, &format!("plant{}", run.instance_suffix));
-    let mut c = Side::new(controller, &format!("controller{}", run.instance_suffix));
-    for (side, params) in [(&mut p, &run.case.plant), (&mut c, &run.case.controller)] {
-        ok("fmi2SetupExperiment", Common::setup_experiment(&mut side.inst, None, 0.0, Some(stop)))?;
+impl Slave for Side {
+    fn access(&self, names: &[String]) -> Result<Access, String> {
+        let vrs = self.vrs(names)?;
+        Ok(Access { n_values: vrs.len(), vrs, picks: None })
+    }
+
+    fn enter_initialization(&mut self, stop: f64, params: &[(String, f64)]) -> Result<(), String> {
+        ok("fmi2SetupExperiment", Common::setup_experiment(&mut self.inst, None, 0.0, Some(stop)))?;
         let names: Vec<String> = params.iter().map(|(k, _)| k.clone()).collect();
         let values: Vec<f64> = params.iter().map(|(_, v)| *v).collect();
         if !names.is_empty() {
-            let vrs = side.vrs(&names)?;
-            side.set(&vrs, &values)?;
+            let vrs = self.vrs(&names)?;
+            ok("fmi2SetReal", self.inst.set_real(&vrs, &values))?;
         }
-        ok("fmi2EnterInitializationMode", Common::enter_initialization_mode(&mut side.inst))?;
+        ok("fmi2EnterInitializationMode", Common::enter_initialization_mode(&mut self.inst))
     }
+
+    fn exit_initialization(&mut self, who: &str) -> Result<(), String> {
+        ok(&format!("{who} fmi2ExitInitializationMode"), Common::exit_initialization_mode(&mut self.inst))
+    }
+
+    fn get(&mut self, a: &Access, out: &mut [f64]) -> Result<(), String> {
+        ok("fmi2GetReal", self.inst.get_real(&a.vrs, out))
+    }
+
+    fn set(&mut self, a: &Access, values: &[f64]) -> Result<(), String> {
+        ok("fmi2SetReal", self.inst.set_real(&a.vrs, values))
+    }
+
+    fn do_step(&mut self, who: &str, t: f64, h: f64) -> Result<(), String> {
+        ok(&format!("{who} fmi2DoStep"), self.inst.do_step(t, h, true))
+    }
+
+    fn terminate(&mut self, who: &str) -> Result<(), String> {
+        ok(&format!("{who} fmi2Terminate"), Common::terminate(&mut self.inst))
+    }
+}
+
+/// An FMI 3.0 instance (Co-Simulation, no event mode, no early return).
+pub struct Side3<'a> {
+    inst: InstanceCS3,
+    fmu: &'a Fmu3,
+    /// The whole arrays of a read that picks some of their elements.
+    buf: Vec<f64>,
+}
+
+impl Side3<'_> {
+    pub fn new<'a>(fmu: &'a Fmu3, name: &str) -> Result<Side3<'a>, String> {
+        Ok(Side3 { inst: fmu.instantiate(name)?, fmu, buf: Vec::new() })
+    }
+}
+
+impl Slave for Side3<'_> {
+    fn access(&self, names: &[String]) -> Result<Access, String> {
+        self.fmu.access(names)
+    }
+
+    fn enter_initialization(&mut self, stop: f64, params: &[(String, f64)]) -> Result<(), String> {
+        if !params.is_empty() {
+            let (vrs, values) = self.fmu.full_arrays(params)?;
+            ok3("fmi3SetFloat64", self.inst.set_float64(&vrs, &values))?;
+        }
+        ok3("fmi3EnterInitializationMode", Common3::enter_initialization_mode(&mut self.inst, None, 0.0, Some(stop)))
+    }
+
+    fn exit_initialization(&mut self, who: &str) -> Result<(), String> {
+        ok3(&format!("{who} fmi3ExitInitializationMode"), Common3::exit_initialization_mode(&mut self.inst))
+    }
+
+    fn get(&mut self, a: &Access, out: &mut [f64]) -> Result<(), String> {
+        match &a.picks {
+            None => ok3("fmi3GetFloat64", self.inst.get_float64(&a.vrs, out)),
+            Some(picks) => {
+                self.buf.resize(a.n_values, 0.0);
+                ok3("fmi3GetFloat64", self.inst.get_float64(&a.vrs, &mut self.buf))?;
+                for (o, &p) in out.iter_mut().zip(picks) {
+                    *o = self.buf[p];
+                }
+                Ok(())
+            }
+        }
+    }
+
+    fn set(&mut self, a: &Access, values: &[f64]) -> Result<(), String> {
+        if a.picks.is_some() {
+            return Err("fmi3SetFloat64 of part of an array (FMI 3.0 sets arrays whole)".into());
+        }
+        ok3("fmi3SetFloat64", self.inst.set_float64(&a.vrs, values))
+    }
+
+    fn do_step(&mut self, who: &str, t: f64, h: f64) -> Result<(), String> {
+        let (mut event, mut terminate, mut early, mut last) = (false, false, false, f64::NAN);
+        ok3(
+            &format!("{who} fmi3DoStep"),
+            self.inst.do_step(t, h, true, &mut event, &mut terminate, &mut early, &mut last),
+        )?;
+        if event || terminate || early {
+            return Err(format!(
+                "{who} fmi3DoStep({t}, {h}): eventHandlingNeeded {event}, terminateSimulation {terminate}, earlyReturn {early}"
+            ));
+        }
+        Ok(())
+    }
+
+    fn terminate(&mut self, who: &str) -> Result<(), String> {
+        ok3(&format!("{who} fmi3Terminate"), Common3::terminate(&mut self.inst))
+    }
+}
+
+/// [`run`] on FMI 3.0 editions (or one of each: `plant` and `controller` may be of either
+/// edition, [`Edition`]).
+pub fn run_editions(plant: &Edition, controller: &Edition, run: &Run<'_>) -> Result<Recording, String> {
+    let (pn, cn) = (format!("plant{}", run.instance_suffix), format!("controller{}", run.instance_suffix));
+    match (plant, controller) {
+        (Edition::Fmi2(p), Edition::Fmi2(c)) => run_sides(Side::new(p, &pn), Side::new(c, &cn), run),
+        (Edition::Fmi2(p), Edition::Fmi3(c)) => run_sides(Side::new(p, &pn), Side3::new(c, &cn)?, run),
+        (Edition::Fmi3(p), Edition::Fmi2(c)) => run_sides(Side3::new(p, &pn)?, Side::new(c, &cn), run),
+        (Edition::Fmi3(p), Edition::Fmi3(c)) => run_sides(Side3::new(p, &pn)?, Side3::new(c, &cn)?, run),
+    }
+}
+
+/// A packaged FMU of either edition, as its `fmiVersion` says.
+pub enum Edition {
+    Fmi2(Fmu),
+    Fmi3(Fmu3),
+}
+
+impl Edition {
+    /// Imports `path` with the `fmi` crate's import of its edition.
+    pub fn load(path: &std::path::Path) -> Result<Edition, String> {
+        let md = fmi::import::peek_descr_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        if md.fmi_version.starts_with("3.") {
+            Ok(Edition::Fmi3(Fmu3::from_path(path)?))
+        } else {
+            Ok(Edition::Fmi2(Fmu::from_path(path)))
+        }
+    }
+}
+
+/// Runs the closed loop of `plant` and `controller` (the packaged FMI 2.0 FMUs) as `run` says.
+pub fn run(plant: &Fmu, controller: &Fmu, run: &Run<'_>) -> Result<Recording, String> {
+    let p = Side::new(plant, &format!("plant{}", run.instance_suffix));
+    let c = Side::new(controller, &format!("controller{}", run.instance_suffix));
+    run_sides(p, c, run)
+}
+
+/// The closed loop on two instances of either edition (the one loop of [`run`] and
+/// [`run_editions`]).
+pub fn run_sides<P: Slave, C: Slave>(mut p: P, mut c: C, run: &Run<'_>) -> Result<Recording, String> {
+    let (h, n) = (run.h, run.steps);
+    let stop = time_at(0.0, h, n);
+    p.enter_initialization(stop, &run.case.plant)?;
+    c.enter_initialization(stop, &run.case.controller)?;
     let p2c = expand(PLANT_TO_CONTROLLER);
     let c2p = expand(CONTROLLER_TO_PLANT);
-    let (p_out, c_in) = (p.vrs(&p2c)?, c.vrs(&p2c)?);
-    let (c_out, p_in) = (c.vrs(&c2p)?, p.vrs(&c2p)?);
-    let mut y = vec![0.0; p_out.len()];
-    let mut u = vec![0.0; c_out.len()];
+    let (p_out, c_in) = (p.access(&p2c)?, c.access(&p2c)?);
+    let (c_out, p_in) = (c.access(&c2p)?, p.access(&c2p)?);
+    let mut y = vec![0.0; p2c.len()];
+    let mut u = vec![0.0; c2p.len()];
 
     // Gauss-Seidel: the controller's inputs first, then its command (computed from them).
-    let exchange_gs = |p: &mut Side, c: &mut Side, y: &mut [f64], u: &mut [f64]| -> Result<(), String> {
+    let exchange_gs = |p: &mut P, c: &mut C, y: &mut [f64], u: &mut [f64]| -> Result<(), String> {
         p.get(&p_out, y)?;
         c.set(&c_in, y)?;
         c.get(&c_out, u)?;
@@ -397,22 +563,23 @@ pub fn run(plant: &Fmu, controller: &Fmu, run: &Run<'_>) -> Result<Recording, St
     };
 
     exchange_gs(&mut p, &mut c, &mut y, &mut u)?;
-    ok("plant fmi2ExitInitializationMode", Common::exit_initialization_mode(&mut p.inst))?;
-    ok("controller fmi2ExitInitializationMode", Common::exit_initialization_mode(&mut c.inst))?;
+    p.exit_initialization("plant")?;
+    c.exit_initialization("controller")?;
     exchange_gs(&mut p, &mut c, &mut y, &mut u)?;
 
     let mut rec_p = Vec::new();
     let mut rec_c = Vec::new();
     for (k, col) in run.columns.iter().enumerate() {
         match col.split_once('.') {
-            Some(("plant", name)) => rec_p.push((k, *p.vrs(&[name.to_owned()])?.first().unwrap_or(&0))),
-            Some(("controller", name)) => rec_c.push((k, *c.vrs(&[name.to_owned()])?.first().unwrap_or(&0))),
+            Some(("plant", name)) => rec_p.push((k, name.to_owned())),
+            Some(("controller", name)) => rec_c.push((k, name.to_owned())),
             _ => return Err(format!("column {col:?}: expected plant.<name> or controller.<name>")),
         }
     }
-    let (pv, cv): (Vec<u32>, Vec<u32>) = (rec_p.iter().map(|x| x.1).collect(), rec_c.iter().map(|x| x.1).collect());
+    let names = |r: &[(usize, String)]| r.iter().map(|x| x.1.clone()).collect::<Vec<_>>();
+    let (pv, cv) = (p.access(&names(&rec_p))?, c.access(&names(&rec_c))?);
     let mut rec = Recording { columns: run.columns.to_vec(), times: Vec::new(), rows: Vec::new() };
-    let (mut pb, mut cb) = (vec![0.0; pv.len()], vec![0.0; cv.len()]);
+    let (mut pb, mut cb) = (vec![0.0; rec_p.len()], vec![0.0; rec_c.len()]);
     // A row holds what the master itself sees at t_{i+1}: for Gauss-Seidel the values after the
     // exchange (as closed_loop.py records them), for Jacobi the outputs as read right after the
     // steps, before any input is set (as libcosim's observers and the FMUContainer show them),
@@ -437,8 +604,8 @@ pub fn run(plant: &Fmu, controller: &Fmu, run: &Run<'_>) -> Result<Recording, St
         let due = (i + 1) % every == 0 || i + 1 == n;
         match run.scheme {
             Scheme::GaussSeidel => {
-                ok("plant fmi2DoStep", p.inst.do_step(t, hh, true))?;
-                ok("controller fmi2DoStep", c.inst.do_step(t, hh, true))?;
+                p.do_step("plant", t, hh)?;
+                c.do_step("controller", t, hh)?;
                 exchange_gs(&mut p, &mut c, &mut y, &mut u)?;
                 if due {
                     p.get(&pv, &mut pb)?;
@@ -446,8 +613,8 @@ pub fn run(plant: &Fmu, controller: &Fmu, run: &Run<'_>) -> Result<Recording, St
                 }
             }
             Scheme::Jacobi => {
-                ok("plant fmi2DoStep", p.inst.do_step(t, hh, true))?;
-                ok("controller fmi2DoStep", c.inst.do_step(t, hh, true))?;
+                p.do_step("plant", t, hh)?;
+                c.do_step("controller", t, hh)?;
                 p.get(&p_out, &mut y)?;
                 c.get(&c_out, &mut u)?;
                 if due {
@@ -458,13 +625,13 @@ pub fn run(plant: &Fmu, controller: &Fmu, run: &Run<'_>) -> Result<Recording, St
                 p.set(&p_in, &u)?;
             }
             Scheme::SequentialPlantFirst => {
-                ok("plant fmi2DoStep", p.inst.do_step(t, hh, true))?;
+                p.do_step("plant", t, hh)?;
                 p.get(&p_out, &mut y)?;
                 if due {
                     p.get(&pv, &mut pb)?;
                 }
                 c.set(&c_in, &y)?;
-                ok("controller fmi2DoStep", c.inst.do_step(t, hh, true))?;
+                c.do_step("controller", t, hh)?;
                 c.get(&c_out, &mut u)?;
                 if due {
                     c.get(&cv, &mut cb)?;
@@ -477,7 +644,7 @@ pub fn run(plant: &Fmu, controller: &Fmu, run: &Run<'_>) -> Result<Recording, St
             rec.rows.push(row_of(&pb, &cb));
         }
     }
-    ok("plant fmi2Terminate", Common::terminate(&mut p.inst))?;
-    ok("controller fmi2Terminate", Common::terminate(&mut c.inst))?;
+    p.terminate("plant")?;
+    c.terminate("controller")?;
     Ok(rec)
 }
