@@ -26,15 +26,14 @@ fn addresses() -> [(&'static str, usize, usize); 4] {
     let (pi, ci): (Instantiate, Instantiate) = (plant::fmi2Instantiate, controller::fmi2Instantiate);
     let (pg, cg): (GetReal, GetReal) = (plant::fmi2GetReal, controller::fmi2GetReal);
     let (pd, cd): (DoStep, DoStep) = (plant::fmi2DoStep, controller::fmi2DoStep);
+    type GetFloat64 = unsafe extern "C" fn(*mut std::ffi::c_void, *const u32, usize, *mut f64, usize) -> u32;
+    let (p3, c3): (GetFloat64, GetFloat64) =
+        (auv_cmg_plant::fmi3_exports::fmi3GetFloat64, ftceso_smc_controller::fmi3_exports::fmi3GetFloat64);
     [
         ("fmi2Instantiate", pi as usize, ci as usize),
         ("fmi2GetReal", pg as usize, cg as usize),
         ("fmi2DoStep", pd as usize, cd as usize),
-        (
-            "fmi3GetFloat64",
-            auv_cmg_plant::fmi3_exports::fmi3GetFloat64 as usize,
-            ftceso_smc_controller::fmi3_exports::fmi3GetFloat64 as usize,
-        ),
+        ("fmi3GetFloat64", p3 as usize, c3 as usize),
     ]
 }
 
