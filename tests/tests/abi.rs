@@ -169,248 +169,103 @@ same_layout!(
 
 const CHECKED_STRUCTURALLY: &[&str] = &["fmi2Instantiate", "fmi2NewDiscreteStates"];
 
-/// The FMI 3.0 functions of `auv_cmg_plant` against `fmi3Functions.h`.
-#[allow(dead_code)]
-mod fmi3_plant {
-    use super::s3;
-    use auv_cmg_plant::fmi3_exports as e3;
-    const _: s3::fmi3GetVersionTYPE = Some(e3::fmi3GetVersion);
-    const _: s3::fmi3SetDebugLoggingTYPE = Some(e3::fmi3SetDebugLogging);
-    const _: s3::fmi3InstantiateModelExchangeTYPE = Some(e3::fmi3InstantiateModelExchange);
-    const _: s3::fmi3InstantiateCoSimulationTYPE = Some(e3::fmi3InstantiateCoSimulation);
-    const _: s3::fmi3InstantiateScheduledExecutionTYPE = Some(e3::fmi3InstantiateScheduledExecution);
-    const _: s3::fmi3FreeInstanceTYPE = Some(e3::fmi3FreeInstance);
-    const _: s3::fmi3EnterInitializationModeTYPE = Some(e3::fmi3EnterInitializationMode);
-    const _: s3::fmi3ExitInitializationModeTYPE = Some(e3::fmi3ExitInitializationMode);
-    const _: s3::fmi3EnterEventModeTYPE = Some(e3::fmi3EnterEventMode);
-    const _: s3::fmi3TerminateTYPE = Some(e3::fmi3Terminate);
-    const _: s3::fmi3ResetTYPE = Some(e3::fmi3Reset);
-    const _: s3::fmi3EnterContinuousTimeModeTYPE = Some(e3::fmi3EnterContinuousTimeMode);
-    const _: s3::fmi3GetFloat64TYPE = Some(e3::fmi3GetFloat64);
-    const _: s3::fmi3SetFloat64TYPE = Some(e3::fmi3SetFloat64);
-    const _: s3::fmi3GetInt32TYPE = Some(e3::fmi3GetInt32);
-    const _: s3::fmi3SetInt32TYPE = Some(e3::fmi3SetInt32);
-    const _: s3::fmi3GetBooleanTYPE = Some(e3::fmi3GetBoolean);
-    const _: s3::fmi3SetBooleanTYPE = Some(e3::fmi3SetBoolean);
-    const _: s3::fmi3GetFloat32TYPE = Some(e3::fmi3GetFloat32);
-    const _: s3::fmi3SetFloat32TYPE = Some(e3::fmi3SetFloat32);
-    const _: s3::fmi3GetInt8TYPE = Some(e3::fmi3GetInt8);
-    const _: s3::fmi3SetInt8TYPE = Some(e3::fmi3SetInt8);
-    const _: s3::fmi3GetUInt8TYPE = Some(e3::fmi3GetUInt8);
-    const _: s3::fmi3SetUInt8TYPE = Some(e3::fmi3SetUInt8);
-    const _: s3::fmi3GetInt16TYPE = Some(e3::fmi3GetInt16);
-    const _: s3::fmi3SetInt16TYPE = Some(e3::fmi3SetInt16);
-    const _: s3::fmi3GetUInt16TYPE = Some(e3::fmi3GetUInt16);
-    const _: s3::fmi3SetUInt16TYPE = Some(e3::fmi3SetUInt16);
-    const _: s3::fmi3GetUInt32TYPE = Some(e3::fmi3GetUInt32);
-    const _: s3::fmi3SetUInt32TYPE = Some(e3::fmi3SetUInt32);
-    const _: s3::fmi3GetInt64TYPE = Some(e3::fmi3GetInt64);
-    const _: s3::fmi3SetInt64TYPE = Some(e3::fmi3SetInt64);
-    const _: s3::fmi3GetUInt64TYPE = Some(e3::fmi3GetUInt64);
-    const _: s3::fmi3SetUInt64TYPE = Some(e3::fmi3SetUInt64);
-    const _: s3::fmi3GetStringTYPE = Some(e3::fmi3GetString);
-    const _: s3::fmi3SetStringTYPE = Some(e3::fmi3SetString);
-    const _: s3::fmi3GetBinaryTYPE = Some(e3::fmi3GetBinary);
-    const _: s3::fmi3SetBinaryTYPE = Some(e3::fmi3SetBinary);
-    const _: s3::fmi3GetClockTYPE = Some(e3::fmi3GetClock);
-    const _: s3::fmi3SetClockTYPE = Some(e3::fmi3SetClock);
-    const _: s3::fmi3GetNumberOfVariableDependenciesTYPE = Some(e3::fmi3GetNumberOfVariableDependencies);
-    const _: s3::fmi3GetVariableDependenciesTYPE = Some(e3::fmi3GetVariableDependencies);
-    const _: s3::fmi3GetFMUStateTYPE = Some(e3::fmi3GetFMUState);
-    const _: s3::fmi3SetFMUStateTYPE = Some(e3::fmi3SetFMUState);
-    const _: s3::fmi3FreeFMUStateTYPE = Some(e3::fmi3FreeFMUState);
-    const _: s3::fmi3SerializedFMUStateSizeTYPE = Some(e3::fmi3SerializedFMUStateSize);
-    const _: s3::fmi3SerializeFMUStateTYPE = Some(e3::fmi3SerializeFMUState);
-    const _: s3::fmi3DeserializeFMUStateTYPE = Some(e3::fmi3DeserializeFMUState);
-    const _: s3::fmi3GetDirectionalDerivativeTYPE = Some(e3::fmi3GetDirectionalDerivative);
-    const _: s3::fmi3GetAdjointDerivativeTYPE = Some(e3::fmi3GetAdjointDerivative);
-    const _: s3::fmi3EnterConfigurationModeTYPE = Some(e3::fmi3EnterConfigurationMode);
-    const _: s3::fmi3ExitConfigurationModeTYPE = Some(e3::fmi3ExitConfigurationMode);
-    const _: s3::fmi3GetIntervalDecimalTYPE = Some(e3::fmi3GetIntervalDecimal);
-    const _: s3::fmi3GetIntervalFractionTYPE = Some(e3::fmi3GetIntervalFraction);
-    const _: s3::fmi3GetShiftDecimalTYPE = Some(e3::fmi3GetShiftDecimal);
-    const _: s3::fmi3GetShiftFractionTYPE = Some(e3::fmi3GetShiftFraction);
-    const _: s3::fmi3SetIntervalDecimalTYPE = Some(e3::fmi3SetIntervalDecimal);
-    const _: s3::fmi3SetIntervalFractionTYPE = Some(e3::fmi3SetIntervalFraction);
-    const _: s3::fmi3SetShiftDecimalTYPE = Some(e3::fmi3SetShiftDecimal);
-    const _: s3::fmi3SetShiftFractionTYPE = Some(e3::fmi3SetShiftFraction);
-    const _: s3::fmi3EvaluateDiscreteStatesTYPE = Some(e3::fmi3EvaluateDiscreteStates);
-    const _: s3::fmi3UpdateDiscreteStatesTYPE = Some(e3::fmi3UpdateDiscreteStates);
-    const _: s3::fmi3CompletedIntegratorStepTYPE = Some(e3::fmi3CompletedIntegratorStep);
-    const _: s3::fmi3SetTimeTYPE = Some(e3::fmi3SetTime);
-    const _: s3::fmi3SetContinuousStatesTYPE = Some(e3::fmi3SetContinuousStates);
-    const _: s3::fmi3GetContinuousStateDerivativesTYPE = Some(e3::fmi3GetContinuousStateDerivatives);
-    const _: s3::fmi3GetEventIndicatorsTYPE = Some(e3::fmi3GetEventIndicators);
-    const _: s3::fmi3GetContinuousStatesTYPE = Some(e3::fmi3GetContinuousStates);
-    const _: s3::fmi3GetNominalsOfContinuousStatesTYPE = Some(e3::fmi3GetNominalsOfContinuousStates);
-    const _: s3::fmi3GetNumberOfEventIndicatorsTYPE = Some(e3::fmi3GetNumberOfEventIndicators);
-    const _: s3::fmi3GetNumberOfContinuousStatesTYPE = Some(e3::fmi3GetNumberOfContinuousStates);
-    const _: s3::fmi3EnterStepModeTYPE = Some(e3::fmi3EnterStepMode);
-    const _: s3::fmi3GetOutputDerivativesTYPE = Some(e3::fmi3GetOutputDerivatives);
-    const _: s3::fmi3DoStepTYPE = Some(e3::fmi3DoStep);
-    const _: s3::fmi3ActivateModelPartitionTYPE = Some(e3::fmi3ActivateModelPartition);
+/// `const _: fmi3XxxTYPE = Some(<model>::fmi3_exports::fmi3Xxx);` for each pair and both
+/// models, and the list of the names: every function of FMI 3.0's `fmi3Functions.h`.
+macro_rules! same_signature3 {
+    ($($name:ident : $ty:ident),* $(,)?) => {
+        #[allow(dead_code)]
+        mod fmi3_plant {
+            use super::s3;
+            use auv_cmg_plant::fmi3_exports as e3;
+            $( const _: s3::$ty = Some(e3::$name); )*
+        }
+        #[allow(dead_code)]
+        mod fmi3_controller {
+            use super::s3;
+            use ftceso_smc_controller::fmi3_exports as e3;
+            $( const _: s3::$ty = Some(e3::$name); )*
+        }
+        const CHECKED3: &[&str] = &[$(stringify!($name)),*];
+    };
 }
 
-/// The FMI 3.0 functions of `ftceso_smc_controller` against `fmi3Functions.h`.
-#[allow(dead_code)]
-mod fmi3_controller {
-    use super::s3;
-    use ftceso_smc_controller::fmi3_exports as e3;
-    const _: s3::fmi3GetVersionTYPE = Some(e3::fmi3GetVersion);
-    const _: s3::fmi3SetDebugLoggingTYPE = Some(e3::fmi3SetDebugLogging);
-    const _: s3::fmi3InstantiateModelExchangeTYPE = Some(e3::fmi3InstantiateModelExchange);
-    const _: s3::fmi3InstantiateCoSimulationTYPE = Some(e3::fmi3InstantiateCoSimulation);
-    const _: s3::fmi3InstantiateScheduledExecutionTYPE = Some(e3::fmi3InstantiateScheduledExecution);
-    const _: s3::fmi3FreeInstanceTYPE = Some(e3::fmi3FreeInstance);
-    const _: s3::fmi3EnterInitializationModeTYPE = Some(e3::fmi3EnterInitializationMode);
-    const _: s3::fmi3ExitInitializationModeTYPE = Some(e3::fmi3ExitInitializationMode);
-    const _: s3::fmi3EnterEventModeTYPE = Some(e3::fmi3EnterEventMode);
-    const _: s3::fmi3TerminateTYPE = Some(e3::fmi3Terminate);
-    const _: s3::fmi3ResetTYPE = Some(e3::fmi3Reset);
-    const _: s3::fmi3EnterContinuousTimeModeTYPE = Some(e3::fmi3EnterContinuousTimeMode);
-    const _: s3::fmi3GetFloat64TYPE = Some(e3::fmi3GetFloat64);
-    const _: s3::fmi3SetFloat64TYPE = Some(e3::fmi3SetFloat64);
-    const _: s3::fmi3GetInt32TYPE = Some(e3::fmi3GetInt32);
-    const _: s3::fmi3SetInt32TYPE = Some(e3::fmi3SetInt32);
-    const _: s3::fmi3GetBooleanTYPE = Some(e3::fmi3GetBoolean);
-    const _: s3::fmi3SetBooleanTYPE = Some(e3::fmi3SetBoolean);
-    const _: s3::fmi3GetFloat32TYPE = Some(e3::fmi3GetFloat32);
-    const _: s3::fmi3SetFloat32TYPE = Some(e3::fmi3SetFloat32);
-    const _: s3::fmi3GetInt8TYPE = Some(e3::fmi3GetInt8);
-    const _: s3::fmi3SetInt8TYPE = Some(e3::fmi3SetInt8);
-    const _: s3::fmi3GetUInt8TYPE = Some(e3::fmi3GetUInt8);
-    const _: s3::fmi3SetUInt8TYPE = Some(e3::fmi3SetUInt8);
-    const _: s3::fmi3GetInt16TYPE = Some(e3::fmi3GetInt16);
-    const _: s3::fmi3SetInt16TYPE = Some(e3::fmi3SetInt16);
-    const _: s3::fmi3GetUInt16TYPE = Some(e3::fmi3GetUInt16);
-    const _: s3::fmi3SetUInt16TYPE = Some(e3::fmi3SetUInt16);
-    const _: s3::fmi3GetUInt32TYPE = Some(e3::fmi3GetUInt32);
-    const _: s3::fmi3SetUInt32TYPE = Some(e3::fmi3SetUInt32);
-    const _: s3::fmi3GetInt64TYPE = Some(e3::fmi3GetInt64);
-    const _: s3::fmi3SetInt64TYPE = Some(e3::fmi3SetInt64);
-    const _: s3::fmi3GetUInt64TYPE = Some(e3::fmi3GetUInt64);
-    const _: s3::fmi3SetUInt64TYPE = Some(e3::fmi3SetUInt64);
-    const _: s3::fmi3GetStringTYPE = Some(e3::fmi3GetString);
-    const _: s3::fmi3SetStringTYPE = Some(e3::fmi3SetString);
-    const _: s3::fmi3GetBinaryTYPE = Some(e3::fmi3GetBinary);
-    const _: s3::fmi3SetBinaryTYPE = Some(e3::fmi3SetBinary);
-    const _: s3::fmi3GetClockTYPE = Some(e3::fmi3GetClock);
-    const _: s3::fmi3SetClockTYPE = Some(e3::fmi3SetClock);
-    const _: s3::fmi3GetNumberOfVariableDependenciesTYPE = Some(e3::fmi3GetNumberOfVariableDependencies);
-    const _: s3::fmi3GetVariableDependenciesTYPE = Some(e3::fmi3GetVariableDependencies);
-    const _: s3::fmi3GetFMUStateTYPE = Some(e3::fmi3GetFMUState);
-    const _: s3::fmi3SetFMUStateTYPE = Some(e3::fmi3SetFMUState);
-    const _: s3::fmi3FreeFMUStateTYPE = Some(e3::fmi3FreeFMUState);
-    const _: s3::fmi3SerializedFMUStateSizeTYPE = Some(e3::fmi3SerializedFMUStateSize);
-    const _: s3::fmi3SerializeFMUStateTYPE = Some(e3::fmi3SerializeFMUState);
-    const _: s3::fmi3DeserializeFMUStateTYPE = Some(e3::fmi3DeserializeFMUState);
-    const _: s3::fmi3GetDirectionalDerivativeTYPE = Some(e3::fmi3GetDirectionalDerivative);
-    const _: s3::fmi3GetAdjointDerivativeTYPE = Some(e3::fmi3GetAdjointDerivative);
-    const _: s3::fmi3EnterConfigurationModeTYPE = Some(e3::fmi3EnterConfigurationMode);
-    const _: s3::fmi3ExitConfigurationModeTYPE = Some(e3::fmi3ExitConfigurationMode);
-    const _: s3::fmi3GetIntervalDecimalTYPE = Some(e3::fmi3GetIntervalDecimal);
-    const _: s3::fmi3GetIntervalFractionTYPE = Some(e3::fmi3GetIntervalFraction);
-    const _: s3::fmi3GetShiftDecimalTYPE = Some(e3::fmi3GetShiftDecimal);
-    const _: s3::fmi3GetShiftFractionTYPE = Some(e3::fmi3GetShiftFraction);
-    const _: s3::fmi3SetIntervalDecimalTYPE = Some(e3::fmi3SetIntervalDecimal);
-    const _: s3::fmi3SetIntervalFractionTYPE = Some(e3::fmi3SetIntervalFraction);
-    const _: s3::fmi3SetShiftDecimalTYPE = Some(e3::fmi3SetShiftDecimal);
-    const _: s3::fmi3SetShiftFractionTYPE = Some(e3::fmi3SetShiftFraction);
-    const _: s3::fmi3EvaluateDiscreteStatesTYPE = Some(e3::fmi3EvaluateDiscreteStates);
-    const _: s3::fmi3UpdateDiscreteStatesTYPE = Some(e3::fmi3UpdateDiscreteStates);
-    const _: s3::fmi3CompletedIntegratorStepTYPE = Some(e3::fmi3CompletedIntegratorStep);
-    const _: s3::fmi3SetTimeTYPE = Some(e3::fmi3SetTime);
-    const _: s3::fmi3SetContinuousStatesTYPE = Some(e3::fmi3SetContinuousStates);
-    const _: s3::fmi3GetContinuousStateDerivativesTYPE = Some(e3::fmi3GetContinuousStateDerivatives);
-    const _: s3::fmi3GetEventIndicatorsTYPE = Some(e3::fmi3GetEventIndicators);
-    const _: s3::fmi3GetContinuousStatesTYPE = Some(e3::fmi3GetContinuousStates);
-    const _: s3::fmi3GetNominalsOfContinuousStatesTYPE = Some(e3::fmi3GetNominalsOfContinuousStates);
-    const _: s3::fmi3GetNumberOfEventIndicatorsTYPE = Some(e3::fmi3GetNumberOfEventIndicators);
-    const _: s3::fmi3GetNumberOfContinuousStatesTYPE = Some(e3::fmi3GetNumberOfContinuousStates);
-    const _: s3::fmi3EnterStepModeTYPE = Some(e3::fmi3EnterStepMode);
-    const _: s3::fmi3GetOutputDerivativesTYPE = Some(e3::fmi3GetOutputDerivatives);
-    const _: s3::fmi3DoStepTYPE = Some(e3::fmi3DoStep);
-    const _: s3::fmi3ActivateModelPartitionTYPE = Some(e3::fmi3ActivateModelPartition);
+same_signature3! {
+    fmi3GetVersion: fmi3GetVersionTYPE,
+    fmi3SetDebugLogging: fmi3SetDebugLoggingTYPE,
+    fmi3InstantiateModelExchange: fmi3InstantiateModelExchangeTYPE,
+    fmi3InstantiateCoSimulation: fmi3InstantiateCoSimulationTYPE,
+    fmi3InstantiateScheduledExecution: fmi3InstantiateScheduledExecutionTYPE,
+    fmi3FreeInstance: fmi3FreeInstanceTYPE,
+    fmi3EnterInitializationMode: fmi3EnterInitializationModeTYPE,
+    fmi3ExitInitializationMode: fmi3ExitInitializationModeTYPE,
+    fmi3EnterEventMode: fmi3EnterEventModeTYPE,
+    fmi3Terminate: fmi3TerminateTYPE,
+    fmi3Reset: fmi3ResetTYPE,
+    fmi3EnterContinuousTimeMode: fmi3EnterContinuousTimeModeTYPE,
+    fmi3GetFloat64: fmi3GetFloat64TYPE,
+    fmi3SetFloat64: fmi3SetFloat64TYPE,
+    fmi3GetInt32: fmi3GetInt32TYPE,
+    fmi3SetInt32: fmi3SetInt32TYPE,
+    fmi3GetBoolean: fmi3GetBooleanTYPE,
+    fmi3SetBoolean: fmi3SetBooleanTYPE,
+    fmi3GetFloat32: fmi3GetFloat32TYPE,
+    fmi3SetFloat32: fmi3SetFloat32TYPE,
+    fmi3GetInt8: fmi3GetInt8TYPE,
+    fmi3SetInt8: fmi3SetInt8TYPE,
+    fmi3GetUInt8: fmi3GetUInt8TYPE,
+    fmi3SetUInt8: fmi3SetUInt8TYPE,
+    fmi3GetInt16: fmi3GetInt16TYPE,
+    fmi3SetInt16: fmi3SetInt16TYPE,
+    fmi3GetUInt16: fmi3GetUInt16TYPE,
+    fmi3SetUInt16: fmi3SetUInt16TYPE,
+    fmi3GetUInt32: fmi3GetUInt32TYPE,
+    fmi3SetUInt32: fmi3SetUInt32TYPE,
+    fmi3GetInt64: fmi3GetInt64TYPE,
+    fmi3SetInt64: fmi3SetInt64TYPE,
+    fmi3GetUInt64: fmi3GetUInt64TYPE,
+    fmi3SetUInt64: fmi3SetUInt64TYPE,
+    fmi3GetString: fmi3GetStringTYPE,
+    fmi3SetString: fmi3SetStringTYPE,
+    fmi3GetBinary: fmi3GetBinaryTYPE,
+    fmi3SetBinary: fmi3SetBinaryTYPE,
+    fmi3GetClock: fmi3GetClockTYPE,
+    fmi3SetClock: fmi3SetClockTYPE,
+    fmi3GetNumberOfVariableDependencies: fmi3GetNumberOfVariableDependenciesTYPE,
+    fmi3GetVariableDependencies: fmi3GetVariableDependenciesTYPE,
+    fmi3GetFMUState: fmi3GetFMUStateTYPE,
+    fmi3SetFMUState: fmi3SetFMUStateTYPE,
+    fmi3FreeFMUState: fmi3FreeFMUStateTYPE,
+    fmi3SerializedFMUStateSize: fmi3SerializedFMUStateSizeTYPE,
+    fmi3SerializeFMUState: fmi3SerializeFMUStateTYPE,
+    fmi3DeserializeFMUState: fmi3DeserializeFMUStateTYPE,
+    fmi3GetDirectionalDerivative: fmi3GetDirectionalDerivativeTYPE,
+    fmi3GetAdjointDerivative: fmi3GetAdjointDerivativeTYPE,
+    fmi3EnterConfigurationMode: fmi3EnterConfigurationModeTYPE,
+    fmi3ExitConfigurationMode: fmi3ExitConfigurationModeTYPE,
+    fmi3GetIntervalDecimal: fmi3GetIntervalDecimalTYPE,
+    fmi3GetIntervalFraction: fmi3GetIntervalFractionTYPE,
+    fmi3GetShiftDecimal: fmi3GetShiftDecimalTYPE,
+    fmi3GetShiftFraction: fmi3GetShiftFractionTYPE,
+    fmi3SetIntervalDecimal: fmi3SetIntervalDecimalTYPE,
+    fmi3SetIntervalFraction: fmi3SetIntervalFractionTYPE,
+    fmi3SetShiftDecimal: fmi3SetShiftDecimalTYPE,
+    fmi3SetShiftFraction: fmi3SetShiftFractionTYPE,
+    fmi3EvaluateDiscreteStates: fmi3EvaluateDiscreteStatesTYPE,
+    fmi3UpdateDiscreteStates: fmi3UpdateDiscreteStatesTYPE,
+    fmi3CompletedIntegratorStep: fmi3CompletedIntegratorStepTYPE,
+    fmi3SetTime: fmi3SetTimeTYPE,
+    fmi3SetContinuousStates: fmi3SetContinuousStatesTYPE,
+    fmi3GetContinuousStateDerivatives: fmi3GetContinuousStateDerivativesTYPE,
+    fmi3GetEventIndicators: fmi3GetEventIndicatorsTYPE,
+    fmi3GetContinuousStates: fmi3GetContinuousStatesTYPE,
+    fmi3GetNominalsOfContinuousStates: fmi3GetNominalsOfContinuousStatesTYPE,
+    fmi3GetNumberOfEventIndicators: fmi3GetNumberOfEventIndicatorsTYPE,
+    fmi3GetNumberOfContinuousStates: fmi3GetNumberOfContinuousStatesTYPE,
+    fmi3EnterStepMode: fmi3EnterStepModeTYPE,
+    fmi3GetOutputDerivatives: fmi3GetOutputDerivativesTYPE,
+    fmi3DoStep: fmi3DoStepTYPE,
+    fmi3ActivateModelPartition: fmi3ActivateModelPartitionTYPE,
 }
-
-/// Every FMI 3.0 function, checked above for both models.
-const CHECKED3: &[&str] = &[
-    "fmi3GetVersion",
-    "fmi3SetDebugLogging",
-    "fmi3InstantiateModelExchange",
-    "fmi3InstantiateCoSimulation",
-    "fmi3InstantiateScheduledExecution",
-    "fmi3FreeInstance",
-    "fmi3EnterInitializationMode",
-    "fmi3ExitInitializationMode",
-    "fmi3EnterEventMode",
-    "fmi3Terminate",
-    "fmi3Reset",
-    "fmi3EnterContinuousTimeMode",
-    "fmi3GetFloat64",
-    "fmi3SetFloat64",
-    "fmi3GetInt32",
-    "fmi3SetInt32",
-    "fmi3GetBoolean",
-    "fmi3SetBoolean",
-    "fmi3GetFloat32",
-    "fmi3SetFloat32",
-    "fmi3GetInt8",
-    "fmi3SetInt8",
-    "fmi3GetUInt8",
-    "fmi3SetUInt8",
-    "fmi3GetInt16",
-    "fmi3SetInt16",
-    "fmi3GetUInt16",
-    "fmi3SetUInt16",
-    "fmi3GetUInt32",
-    "fmi3SetUInt32",
-    "fmi3GetInt64",
-    "fmi3SetInt64",
-    "fmi3GetUInt64",
-    "fmi3SetUInt64",
-    "fmi3GetString",
-    "fmi3SetString",
-    "fmi3GetBinary",
-    "fmi3SetBinary",
-    "fmi3GetClock",
-    "fmi3SetClock",
-    "fmi3GetNumberOfVariableDependencies",
-    "fmi3GetVariableDependencies",
-    "fmi3GetFMUState",
-    "fmi3SetFMUState",
-    "fmi3FreeFMUState",
-    "fmi3SerializedFMUStateSize",
-    "fmi3SerializeFMUState",
-    "fmi3DeserializeFMUState",
-    "fmi3GetDirectionalDerivative",
-    "fmi3GetAdjointDerivative",
-    "fmi3EnterConfigurationMode",
-    "fmi3ExitConfigurationMode",
-    "fmi3GetIntervalDecimal",
-    "fmi3GetIntervalFraction",
-    "fmi3GetShiftDecimal",
-    "fmi3GetShiftFraction",
-    "fmi3SetIntervalDecimal",
-    "fmi3SetIntervalFraction",
-    "fmi3SetShiftDecimal",
-    "fmi3SetShiftFraction",
-    "fmi3EvaluateDiscreteStates",
-    "fmi3UpdateDiscreteStates",
-    "fmi3CompletedIntegratorStep",
-    "fmi3SetTime",
-    "fmi3SetContinuousStates",
-    "fmi3GetContinuousStateDerivatives",
-    "fmi3GetEventIndicators",
-    "fmi3GetContinuousStates",
-    "fmi3GetNominalsOfContinuousStates",
-    "fmi3GetNumberOfEventIndicators",
-    "fmi3GetNumberOfContinuousStates",
-    "fmi3EnterStepMode",
-    "fmi3GetOutputDerivatives",
-    "fmi3DoStep",
-    "fmi3ActivateModelPartition",
-];
 
 /// Every function checked above.
 fn checked() -> BTreeSet<&'static str> {
