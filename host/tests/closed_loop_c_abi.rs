@@ -6,7 +6,7 @@ use std::process::Command;
 #[test]
 fn closed_loop_c_abi_runs_every_part() {
     let out = Command::new(env!("CARGO_BIN_EXE_closed_loop_c_abi"))
-        .args(["--seconds", "0.2", "--step", "0.001", "--cycles", "12", "--state-cycles", "12"])
+        .args(["--seconds", "0.2", "--step", "0.001", "--cycles", "12", "--cycles3", "12", "--state-cycles", "12"])
         .output()
         .expect("run closed_loop_c_abi");
     let stdout = String::from_utf8_lossy(&out.stdout);
