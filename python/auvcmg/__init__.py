@@ -9,6 +9,8 @@ scripts/setup.sh):
 - `auvcmg.model_exchange`: the plant FMU as Model Exchange in fmpy (CVode, Euler), the same input on
   its Co-Simulation interface, one ME instance for evaluating the right-hand side and directional derivatives;
 - `auvcmg.campaign`: robustness campaigns on dask (`python -m auvcmg.campaign`);
+- `auvcmg.plots`: the ten figures of a closed-loop run (run_case), with `auvcmg.attitude`, the
+  plant's Euler angles of a quaternion and the unwrapping of actual and desired angles;
 - `auvcmg.run_case`, `auvcmg.momentum_doc`, `auvcmg.bench_table`, `auvcmg.docblock`: the
   code behind the command lines of scripts/.
 

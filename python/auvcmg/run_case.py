@@ -21,6 +21,7 @@ import numpy as np
 
 from .loop import FMU_DIR, run_closed_loop
 from .paths import ROOT
+from .plots import plots
 
 ROOT = str(ROOT)
 
@@ -50,124 +51,6 @@ def write_csv(path, res):
         w.writerow(names)
         for row in res:
             w.writerow([repr(float(x)) for x in row])
-
-
-def plots(res, out, case):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    t = res["time"]
-    first = 3 if case == 1 else 13
-
-    def vec(prefix, n):
-        return np.stack([res[f"{prefix}[{i + 1}]"] for i in range(n)], axis=1)
-
-    figs = []
-
-    def fig_lines(title, ylabel, series, labels, name, extra=None):
-        fig, ax = plt.subplots(figsize=(8, 4.5))
-        for y, lab in zip(series, labels):
-            ax.plot(t, y, label=lab, lw=1.2)
-        if extra:
-            extra(ax)
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel(ylabel)
-        ax.set_title(title)
-        ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize=8)
-        fig.tight_layout()
-        figs.append((name, fig))
-
-    n = first
-    def panel(ax, y, labels, title, ylabel):
-        for i, lab in enumerate(labels):
-            ax.plot(t, y[:, i], label=lab)
-        ax.set_title(title)
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel(ylabel)
-        ax.legend()
-        ax.grid(True, alpha=0.3)
-
-    def path_3d(p, labels, title, name, invert_z=False):
-        fig = plt.figure(figsize=(6.5, 6))
-        ax = fig.add_subplot(projection="3d")
-        ax.plot(p[:, 0], p[:, 1], p[:, 2])
-        ax.set_xlabel(labels[0])
-        ax.set_ylabel(labels[1])
-        ax.set_zlabel(labels[2])
-        if invert_z:
-            ax.invert_zaxis()
-        ax.set_title(title)
-        fig.tight_layout()
-        figs.append((name, fig))
-
-    euler = np.degrees(vec("plant.euler", 3))
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
-    panel(axes[0], euler, ["phi", "theta", "psi"], "Attitude (Euler angles)", "deg")
-    eta1 = vec("plant.eta1", 3)
-    panel(axes[1], eta1, ["x (north)", "y (east)", "z (down)"], "Position", "m")
-    fig.tight_layout()
-    figs.append((f"fig{n:02d}_attitude_position", fig))
-    n += 1
-    qe = vec("ctrl.q_e", 4)
-    fig_lines("Quaternion error q_e", "-", qe.T, ["xi_e1", "xi_e2", "xi_e3", "eta_e"], f"fig{n:02d}_quaternion_error")
-    n += 1
-    fig_lines("Angular-velocity error nu_e", "rad/s", vec("ctrl.nu_e", 3).T, ["p_e", "q_e", "r_e"], f"fig{n:02d}_rate_error")
-    n += 1
-    s = vec("ctrl.s", 3)
-    sh = vec("ctrl.s_hat", 3)
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
-    for i in range(3):
-        axes[0].plot(t, s[:, i], label=f"S{i + 1}")
-        axes[1].plot(t, s[:, i] - sh[:, i], label=f"S{i + 1} - S^{i + 1}")
-    axes[0].set_title("Sliding variable S")
-    axes[1].set_title("Observer estimation error S - S^")
-    for ax in axes:
-        ax.set_xlabel("time (s)")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    figs.append((f"fig{n:02d}_sliding_and_estimation_error", fig))
-    n += 1
-    taud = vec("ctrl.tau_d", 3)
-    taus = vec("ctrl.tau_sat", 3)
-
-    def bounds(ax):
-        for b in (-100, 100):
-            ax.axhline(b, color="k", ls="--", lw=0.8)
-
-    fig_lines(
-        "Desired torque tau_d (dashed: saturation bound) and saturated tau_sat",
-        "N m",
-        list(taud.T) + list(taus.T),
-        ["tau_d1", "tau_d2", "tau_d3", "tau_sat1", "tau_sat2", "tau_sat3"],
-        f"fig{n:02d}_desired_torque",
-        bounds,
-    )
-    n += 1
-    tcmg = vec("plant.tau_cmg", 3)
-    fig_lines("Torque transformation error tau_sat - tau_cmg", "N m", (taus - tcmg).T, ["x", "y", "z"], f"fig{n:02d}_torque_error")
-    n += 1
-    fig_lines("Gimbal rates", "rad/s", vec("plant.delta_dot", 4).T, ["d1'", "d2'", "d3'", "d4'"], f"fig{n:02d}_gimbal_rates")
-    n += 1
-    fig_lines(
-        "Singular measures",
-        "-",
-        [res["ctrl.sing_measure"], res["plant.sing_measure"]],
-        ["det(C Theta) (steering)", "det(C C^T) (cluster)"],
-        f"fig{n:02d}_singular_measure",
-    )
-    n += 1
-    path_3d(vec("plant.h_cmg", 3), ["Hx (N m s)", "Hy (N m s)", "Hz (N m s)"], "CMG momentum path",
-            f"fig{n:02d}_momentum_path")
-    n += 1
-    path_3d(eta1, ["x north (m)", "y east (m)", "z down (m)"], "Path in space", f"fig{n:02d}_path_3d", invert_z=True)
-    for name, fig in figs:
-        fig.savefig(os.path.join(out, name + ".png"), dpi=110)
-        plt.close(fig)
-    return [name + ".png" for name, _ in figs]
 
 
 def main():
