@@ -248,8 +248,8 @@ impl Model for Plant {
         z.copy_from_slice(&physics::me_event_indicators(&self.p, self.x(), self.sgn()));
     }
 
-    fn update_discrete_states(&mut self, _values: &[f64], _t: f64) -> bool {
-        let new = physics::latch_sign(self.x());
+    fn update_discrete_states(&mut self, values: &[f64], t: f64) -> bool {
+        let new = physics::event_sign(&self.p, t, self.x(), &inputs_from(values), self.sgn());
         let changed = new.iter().zip(self.sgn()).any(|(a, b)| a.to_bits() != b.to_bits());
         self.s[NX..].copy_from_slice(&new);
         changed

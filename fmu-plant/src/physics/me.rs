@@ -1,8 +1,8 @@
 //! The Model Exchange right-hand side (docs/MODEL.md §1.11): the quaternion-stabilised
 //! derivatives [`me_derivatives`], their exact directional derivatives and those of the
 //! outputs ([`me_jvp`], forward-mode AD with [`Dual`] numbers through the same code as the
-//! `f64` evaluation), and the event indicators of the disturbance's sign ([`latch_sign`],
-//! [`me_event_indicators`]).
+//! `f64` evaluation), and the event indicators of the disturbance's sign and its latch at events
+//! ([`me_event_indicators`], [`event_sign`]).
 //!
 //! In Model Exchange the master's integrator owns the state: the quaternion is never
 //! re-normalised here (Co-Simulation's [`rk4_step`] does that after every step), and the sign
@@ -109,11 +109,49 @@ pub fn me_jvp(p: &Params, t: f64, x: &[f64; NX], u: &Inputs, sgn: &[f64; 3], dx:
 }
 
 /// The latched disturbance sign at `x`: `sign0(nu2[k])` per axis (`+1` for `nu2[k] > 0`, `-1`
-/// for `< 0`, `0` for an exact zero), the sign Co-Simulation uses at every stage. Decided from
-/// the quantity [`me_event_indicators`] watches, so at an event where the indicator has
-/// crossed zero the new sign is the side it has crossed to.
+/// for `< 0`, `0` for an exact zero), the sign Co-Simulation uses at every stage. The sign of a
+/// state away from any event (instantiation, Co-Simulation steps); at an event the latch is
+/// [`event_sign`].
 pub fn latch_sign(x: &[f64; NX]) -> [f64; 3] {
     rate_signs(x)
+}
+
+/// The look-ahead time, s, of [`event_sign`]: at an event, the new sign of axis `k` is that of
+/// `nu2[k] + T_LATCH der(nu2[k])`, the side the rate is on `T_LATCH` later.
+///
+/// It must be longer than the time between a master's event state and the crossing when that
+/// state lies before it (the standard lets a root finder return either side of the crossing
+/// within its tolerance: CVODE's bracket is about 1e-13 s here, the bisection masters' of the
+/// tests 1e-12 s), and short next to everything else, because it also decides an axis that
+/// happens to be within `T_LATCH` of its own crossing at another axis's event (it switches up
+/// to `T_LATCH` early; its own crossing then is an event that keeps the sign).
+pub const T_LATCH: f64 = 1e-8;
+
+/// The latched signs after an event at `(t, x, u)` with the latch `sgn` the master integrated
+/// with up to the event. Per axis `k`, with `w = nu2[k]` and `a = der(nu2[k])` (of
+/// [`me_derivatives`] with `sgn`): `sign0(w + T_LATCH a)`, the side `w` is on, or, within
+/// `T_LATCH` of a crossing (`|w| < T_LATCH |a|`, `a` towards zero or `w == 0`), the side it is
+/// moving to; `sign0(w)` where `c_sig[k] == 0` (the sign is multiplied by 0).
+///
+/// So the new sign does not depend on the side of the crossing the master's event state lies
+/// on: just after the crossing, `w` is on the new side and moves away from zero; just before
+/// it, the indicator still on the old side, the look-ahead is on the new side. The same holds
+/// for leaving rest: at `w == 0` (the start of a run at rest, or a root finder that landed on
+/// the zero) the sign is the side the rate leaves to, and 0 only where the rate does not move
+/// (`a == 0`: then the indicator is the "leaving rest" one of [`me_event_indicators`], and its
+/// crossing latches the side later).
+///
+/// No chattering: at an immediate second event (the master's state still before the crossing,
+/// or just after it) the rate moves the same way with the new sign, since flipping axis `k`'s
+/// sign from `s` to `-s` changes `a` by `-2 s c_sig[k] (M^-1)_kk` with `(M^-1)_kk > 0`: the
+/// disturbance pushes along the crossing and never turns it back (there is no sliding mode),
+/// so the look-ahead keeps the new sign.
+pub fn event_sign(p: &Params, t: f64, x: &[f64; NX], u: &Inputs, sgn: &[f64; 3]) -> [f64; 3] {
+    let dx = me_derivatives(p, t, x, u, sgn);
+    core::array::from_fn(|k| {
+        let w = x[I_NU2 + k];
+        if p.c_sig[k] == 0.0 { sign0(w) } else { sign0(w + T_LATCH * dx[I_NU2 + k]) }
+    })
 }
 
 /// The event indicators of the latched sign `sgn` at state `x`, one per axis `k`:
@@ -126,7 +164,7 @@ pub fn latch_sign(x: &[f64; NX]) -> [f64; 3] {
 ///   the rate leaves rest, so the master sees that event too (an indicator that starts at 0,
 ///   like `nu2[k]` itself would, cannot be located by a root finder). See [`EPS_LEAVE`].
 ///
-/// At an event the master calls [`latch_sign`] for the new sign.
+/// At an event the new sign is [`event_sign`].
 pub fn me_event_indicators(p: &Params, x: &[f64; NX], sgn: &[f64; 3]) -> [f64; 3] {
     core::array::from_fn(|k| {
         let w = x[I_NU2 + k];

@@ -341,6 +341,63 @@ fn event_indicators_and_latch() {
     assert_eq!(a[..I_NU1], b[..I_NU1]);
 }
 
+/// The latch at an event ([`event_sign`]) does not depend on the side of the crossing the
+/// master's event state lies on, and an immediate second event keeps it (no chattering); away
+/// from a crossing it is `sign0(nu2)`, the latch of before the look-ahead, to the bit.
+#[test]
+fn event_sign_is_the_side_the_crossing_goes_to() {
+    let mut rng = Rng(0x5eed_1a7c);
+    for p in parameter_sets() {
+        let p = p.case2();
+        // away from a crossing (|nu2| >= 1e-3 here): sign0(nu2) whatever the old latch
+        for _ in 0..200 {
+            let (t, x, u, sgn) = point(&mut rng, &p, 1e-3);
+            assert_eq!(event_sign(&p, t, &x, &u, &sgn), latch_sign(&x));
+        }
+        // at a crossing of each axis: the rate a moment before and after it
+        for _ in 0..50 {
+            let (t, mut x, u, mut sgn) = point(&mut rng, &p, 1e-3);
+            for k in 0..3 {
+                x[I_NU2 + k] = 0.0;
+                sgn[k] = 1.0;
+                let a = me_derivatives(&p, t, &x, &u, &sgn)[I_NU2 + k];
+                // the side the crossing goes to with the old sign +1: that of a (there is a
+                // crossing only if a < 0; for a > 0 the rate leaves zero on the + side)
+                let to = sign0(a);
+                assert!(to != 0.0);
+                for dt in [1e-12, 1e-10, 0.5 * T_LATCH] {
+                    for side in [-1.0, 1.0] {
+                        // side -1: the state before the crossing, +1: after it
+                        let mut xe = x;
+                        xe[I_NU2 + k] = side * dt * a;
+                        let new = event_sign(&p, t, &xe, &u, &sgn)[k];
+                        assert_eq!(new, to, "axis {k}, {dt} s {}", if side < 0.0 { "before" } else { "after" });
+                        // an immediate second event at the same state, with the new latch
+                        let mut again = sgn;
+                        again[k] = new;
+                        assert_eq!(event_sign(&p, t, &xe, &u, &again)[k], new, "chattering on axis {k}");
+                    }
+                }
+                x[I_NU2 + k] = 0.3 * (k as f64 + 1.0);
+                sgn[k] = 1.0;
+            }
+        }
+    }
+    // at rest (nu2 exactly 0): 0 where the rate does not move (at t = 0 with no command and
+    // sin(w_d t) = 0), the side it leaves to where it does
+    let p = Params::preset_a().case2();
+    let mut x = [0.0; NX];
+    x[I_QUAT + 3] = 1.0;
+    let u = Inputs::default();
+    assert_eq!(me_derivatives(&p, 0.0, &x, &u, &[0.0; 3])[I_NU2..I_NU2 + 3], [0.0; 3]);
+    assert_eq!(event_sign(&p, 0.0, &x, &u, &[0.0; 3]), [0.0; 3]);
+    let u = Inputs { delta_dot_cmd: [0.05, -0.03, 0.02, -0.01], ..Inputs::default() };
+    let a = me_derivatives(&p, 0.0, &x, &u, &[0.0; 3]);
+    let leaves = core::array::from_fn(|k| sign0(a[I_NU2 + k]));
+    assert!(leaves.iter().all(|s| *s != 0.0));
+    assert_eq!(event_sign(&p, 0.0, &x, &u, &[0.0; 3]), leaves);
+}
+
 // ---------------------------------------------------------------------------------------
 // me_jvp against central finite differences
 // ---------------------------------------------------------------------------------------
