@@ -86,6 +86,9 @@ command -v wine >/dev/null || need_debs+=(wine)
 command -v debootstrap >/dev/null || need_debs+=(debootstrap)
 mapfile -t -O "${#need_debs[@]}" need_debs < <(missing_debs wine64 wine32:i386)
 mapfile -t -O "${#need_debs[@]}" need_debs < <(missing_aarch64_debs)
+# SUNDIALS CVODE (C headers and libraries) for the C Model Exchange masters of
+# tests/python/test_me_event_masters.py (fmusim's CVODE scheme).
+mapfile -t -O "${#need_debs[@]}" need_debs < <(missing_debs libsundials-dev)
 if [ "${#need_debs[@]}" -gt 0 ]; then
     if [ "$(id -u)" = 0 ]; then
         echo "setup: installing ${need_debs[*]} with apt-get"
