@@ -9,9 +9,11 @@
 #   aarch64 cross gcc and C library (gcc-aarch64-linux-gnu, libc6-dev-arm64-cross: the C
 #   master and the sysroot qemu runs it in) and qemu-user (qemu-aarch64), via apt-get when
 #   root;
-# - a Python venv in .venv with requirements.txt (also ziglang and cargo-zigbuild) and the
-#   auvcmg package (python/, editable); re-made when either file changes (scripts/venv.sh).
-# Sourced by the other scripts; safe to run again.
+# - a Python venv in .venv with requirements.txt (requirements-run.txt and the rest: the
+#   test tools, the campaign's, ziglang and cargo-zigbuild) and the auvcmg package
+#   (python/, editable); re-made when one of these files changes (scripts/venv.sh).
+# The main job needs none of this but the venv's run level: scripts/setup-run.sh.
+# Run by the test suite, the docs' and the benchmarks' commands; safe to run again.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
@@ -115,17 +117,4 @@ fi
 
 # shellcheck source=scripts/venv.sh
 source "$root/scripts/venv.sh"
-venv="$root/.venv"
-if venv_needs_install "$venv" "$root"; then
-    echo "setup: creating the Python venv in .venv"
-    python3 -m venv "$venv"
-    "$venv/bin/pip" install -q --disable-pip-version-check -r "$root/requirements.txt"
-    # The auvcmg package (python/): the fmpy loop, the metrics, the cross-tool masters, the
-    # claims and the campaign; editable, so a change to its code needs no re-install.
-    "$venv/bin/pip" install -q --disable-pip-version-check -e "$root/python"
-    venv_stamp "$root" > "$venv/.requirements.sha"
-    if venv_needs_install "$venv" "$root"; then
-        echo "setup: .venv does not import auvcmg from python/ after the install" >&2
-        exit 1
-    fi
-fi
+venv_make "$root/.venv" "$root" full

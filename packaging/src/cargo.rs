@@ -52,9 +52,16 @@ impl Workspace {
         Ok(Workspace { root: path("workspace_root")?, target_dir: path("target_directory")? })
     }
 
-    /// `<target>/fmu`: where the archives go.
+    /// `<target>/fmu`: where the release archives go (every platform).
     pub fn fmu_dir(&self) -> PathBuf {
         self.target_dir.join("fmu")
+    }
+
+    /// `<target>/fmu-host`: where `--host-only` writes its archives, which carry the host's
+    /// platform alone; kept apart from [`Workspace::fmu_dir`] so that they cannot be taken
+    /// for the release archives.
+    pub fn fmu_host_dir(&self) -> PathBuf {
+        self.target_dir.join("fmu-host")
     }
 
     /// `<root>/modelDescription`: the checked-in copies of the model descriptions.
@@ -184,11 +191,13 @@ pub fn build_libraries_with(
             cmd.arg("--").args(extra);
         }
         cmd.envs(build.env.iter().map(|(k, v)| (k, v)));
-        let out = cmd
-            .current_dir(&ws.root)
-            .stderr(Stdio::inherit())
-            .output()
-            .map_err(|e| format!("cannot run {}: {e}", build.program.display()))?;
+        let out = cmd.current_dir(&ws.root).stderr(Stdio::inherit()).output().map_err(|e| {
+            format!(
+                "cannot run {}: {e}; `bash scripts/setup.sh` installs the cross tools of every platform, \
+                     `cargo run --release -p packaging -- --host-only` needs Rust alone",
+                build.program.display()
+            )
+        })?;
         if !out.status.success() {
             return Err(format!(
                 "{} rustc of the FMU library {} (package {}) for {what} failed ({})",

@@ -34,6 +34,7 @@ pub mod inspect;
 pub mod platforms;
 pub mod spec;
 pub mod symbols;
+pub mod tools;
 // The two wings.
 pub mod fmu;
 pub mod systems;
@@ -45,7 +46,7 @@ pub use systems::{cases, osp, params};
 pub use cargo::Workspace;
 pub use cases::{CASES, CaseSpec};
 pub use spec::{Fmi3Spec, FmuSpec, fmu_specs};
-pub use systems::write_systems;
+pub use systems::{write_systems, write_systems_in};
 
 use std::fs;
 use std::path::PathBuf;
@@ -59,6 +60,27 @@ pub const FMI3_DIR: &str = "fmi3";
 /// `<target>/fmu/fmi3/<ModelIdentifier>.fmu`: the FMI 3.0 archive of a model.
 pub fn fmu3_path(ws: &Workspace, model_identifier: &str) -> PathBuf {
     ws.fmu_dir().join(FMI3_DIR).join(format!("{model_identifier}.fmu"))
+}
+
+/// The folder a packaging run writes its archives and system files to: the release
+/// folder `<target>/fmu` ([`Workspace::fmu_dir`]), or with `host_only` the folder of the
+/// host-only archives `<target>/fmu-host` ([`Workspace::fmu_host_dir`]).
+pub fn out_dir(ws: &Workspace, host_only: bool) -> PathBuf {
+    if host_only { ws.fmu_host_dir() } else { ws.fmu_dir() }
+}
+
+/// The name of the note that a host-only packaging run writes beside its archives.
+pub const HOST_ONLY_NOTE: &str = "NOT-THE-RELEASE-ARCHIVES.txt";
+
+/// The text of [`HOST_ONLY_NOTE`]: which platform the archives carry and which command
+/// writes the release archives.
+pub fn host_only_note(platform: &str) -> String {
+    format!(
+        "The .fmu archives in this folder carry the libraries of one platform only ({platform}, the\n\
+         machine they were built on), built by `cargo run --release -p packaging -- --host-only`\n\
+         (what `bash scripts/run-case.sh` runs). They are not the release archives: those carry\n\
+         every platform and are written to target/fmu/ by `cargo run --release -p packaging`.\n"
+    )
 }
 
 /// `<root>/modelDescription/fmi3/<ModelIdentifier>.xml`: the checked-in copy of a model's
@@ -152,12 +174,19 @@ pub fn package(ws: &Workspace, specs: &[FmuSpec]) -> Result<Vec<PathBuf>, String
 }
 
 /// [`package`], or with `host_only` the host's platform alone (plain `cargo`, no cross
-/// tools: for fast loops).
+/// tools: for fast loops and the main job), written to [`out_dir`] (`<target>/fmu-host`
+/// with [`HOST_ONLY_NOTE`] beside the archives).
 pub fn package_with(ws: &Workspace, specs: &[FmuSpec], host_only: bool) -> Result<Vec<PathBuf>, String> {
     if specs.is_empty() {
         return Ok(Vec::new());
     }
-    let libs = if host_only { platforms::build_host(ws, specs)? } else { platforms::build(ws, specs, platforms::ALL)? };
+    let dir = out_dir(ws, host_only);
+    let libs = if host_only {
+        platforms::build_host(ws, specs)?
+    } else {
+        tools::check(ws)?;
+        platforms::build(ws, specs, platforms::ALL)?
+    };
     let needles = build_machine_paths(ws);
     let needles: Vec<&str> = needles.iter().map(String::as_str).collect();
     let mut written = Vec::new();
@@ -190,7 +219,7 @@ pub fn package_with(ws: &Workspace, specs: &[FmuSpec], host_only: bool) -> Resul
         let names: Vec<&str> = libs.iter().flat_map(|l| l.folders.iter().copied()).collect();
         let entries = archive::fmu_entries_for(spec, &platforms::Library::binaries(libs), &names, &extras)?;
         let fmu = archive::zip_deterministic(entries)?;
-        let path = ws.fmu_dir().join(format!("{}.fmu", spec.model_identifier));
+        let path = dir.join(format!("{}.fmu", spec.model_identifier));
         write_atomically(&path, &fmu)?;
         written.push(path);
         if let Some(fmi3) = &spec.fmi3 {
@@ -203,11 +232,17 @@ pub fn package_with(ws: &Workspace, specs: &[FmuSpec], host_only: bool) -> Resul
             let names: Vec<&str> = binaries.iter().map(|b| b.0).collect();
             let entries = archive::fmu3_entries_for(spec, fmi3, &binaries, &names, &extras)?;
             let fmu = archive::zip_deterministic(entries)?;
-            let path = fmu3_path(ws, spec.model_identifier);
+            let path = dir.join(FMI3_DIR).join(format!("{}.fmu", spec.model_identifier));
             write_atomically(&path, &fmu)?;
             written3.push(path);
         }
     }
     written.extend(written3);
+    if host_only {
+        let (platform, _) = cargo::host_platform()?;
+        let note = dir.join(HOST_ONLY_NOTE);
+        write_atomically(&note, host_only_note(platform).as_bytes())?;
+        written.push(note);
+    }
     Ok(written)
 }

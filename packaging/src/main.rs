@@ -18,6 +18,8 @@ target/cross-check/fmus/2.0/cs/<platform>/auv-cmg-fmu/<version>/<ModelIdentifier
 options:
   --host-only                  build the host platform only (plain cargo, no cross tools,
                                the host's glibc; also PACKAGING_HOST_ONLY=1), for fast loops
+                               and the main job: writes target/fmu-host/ (archives with one
+                               platform, not the release archives) and no cross-check layout
   --update-model-descriptions  also rewrite the checked-in modelDescription/<ModelIdentifier>.xml
                                and modelDescription/fmi3/<ModelIdentifier>.xml
   -h, --help                   print this help
@@ -74,14 +76,26 @@ fn run(update: bool, host_only: bool) -> Result<(), String> {
             }
         }
     }
+    if host_only {
+        let (platform, _) = packaging::cargo::host_platform()?;
+        eprintln!(
+            "packaging: --host-only: building for {platform} alone into {}/; these archives are \
+             not the release archives (every platform: cargo run --release -p packaging, into {}/)",
+            relative(&ws, &ws.fmu_host_dir()),
+            relative(&ws, &ws.fmu_dir())
+        );
+    }
     for path in packaging::package_with(&ws, &specs, host_only)? {
         eprintln!("packaging: wrote {}", relative(&ws, &path));
     }
-    for path in packaging::write_systems(&ws, &specs)? {
+    for path in packaging::write_systems_in(&packaging::out_dir(&ws, host_only), &specs)? {
         eprintln!("packaging: wrote {}", relative(&ws, &path));
     }
-    for dir in packaging::crosscheck::write_layout(&ws, &specs)? {
-        eprintln!("packaging: wrote {}/", relative(&ws, &dir));
+    // The fmi-cross-check layout is made of release archives only.
+    if !host_only {
+        for dir in packaging::crosscheck::write_layout(&ws, &specs)? {
+            eprintln!("packaging: wrote {}/", relative(&ws, &dir));
+        }
     }
     Ok(())
 }

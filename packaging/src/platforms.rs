@@ -149,7 +149,7 @@ fn venv_bin(ws: &Workspace) -> PathBuf {
 }
 
 /// `cargo-zigbuild`: `$CARGO_ZIGBUILD`, else the venv's, else from `PATH`.
-fn zigbuild_program(ws: &Workspace) -> PathBuf {
+pub(crate) fn zigbuild_program(ws: &Workspace) -> PathBuf {
     if let Some(p) = std::env::var_os("CARGO_ZIGBUILD").filter(|p| !p.is_empty()) {
         return PathBuf::from(p);
     }

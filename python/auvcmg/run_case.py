@@ -60,9 +60,12 @@ def main():
     ap.add_argument("--step", type=float, default=None, help="communication step in s (default: the case file's)")
     ap.add_argument("--out", default=None, help="results folder (default results/caseN)")
     ap.add_argument("--no-plots", action="store_true")
+    ap.add_argument("--fmu-dir", default=FMU_DIR,
+                    help="folder with the two FMUs and cases/ (default the release archives' target/fmu; "
+                         "scripts/run-case.sh passes target/fmu-host, its host-only archives)")
     args = ap.parse_args()
 
-    with open(os.path.join(FMU_DIR, "cases", f"Case{args.case}.json")) as f:
+    with open(os.path.join(args.fmu_dir, "cases", f"Case{args.case}.json")) as f:
         case = json.load(f)
     stop = args.stop if args.stop is not None else case["stop_time"]
     step = args.step if args.step is not None else case["step_size"]
@@ -70,7 +73,8 @@ def main():
     os.makedirs(out, exist_ok=True)
 
     started = time.time()
-    res = run_closed_loop(case, stop, step, record_every=max(1, int(round(0.01 / step))), progress=lambda d, n: progress(d, n, started))
+    res = run_closed_loop(case, stop, step, record_every=max(1, int(round(0.01 / step))), fmu_dir=args.fmu_dir,
+                          progress=lambda d, n: progress(d, n, started))
     wall = time.time() - started
     write_csv(os.path.join(out, f"case{args.case}.csv"), res)
     files = [] if args.no_plots else plots(res, out, args.case)

@@ -136,7 +136,7 @@ def test_run_case_command(case, tmp_path, plant_fmu, controller_fmu):
     cmd = ["bash", "scripts/run-case.sh", "--case", str(case), "--stop", str(STOP), "--out", str(out)]
     p = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, f"{' '.join(cmd)} failed ({p.returncode}):\n{p.stdout}\n{p.stderr}"
-    assert "== building and packaging" not in p.stdout and "FMUs already packaged (FMUS_PACKAGED=1)" in p.stdout, \
+    assert "== building both FMUs" not in p.stdout and "FMUs already packaged (FMUS_PACKAGED=1)" in p.stdout, \
         "run-case.sh packaged again"
     assert "all values finite: True" in p.stdout
 

@@ -31,7 +31,7 @@ use crate::zipfile::{self, Entry as ZipEntry};
 use fmu_runtime::xml::{GENERATION_DATE, GENERATION_TOOL, format_real};
 use fmu_runtime::{Causality, Model, VarType, Variable};
 use std::collections::BTreeMap;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Component (SSP) and simulator (OSP) name of the plant.
 pub const PLANT: &str = "plant";
@@ -554,7 +554,12 @@ pub fn system_files(specs: &[FmuSpec], fmus: &BTreeMap<String, Vec<u8>>) -> Resu
 /// Reads the packaged `.fmu`s of `specs` from `target/fmu/`, writes every
 /// [`system_files`] entry there and returns the paths written.
 pub fn write_systems(ws: &Workspace, specs: &[FmuSpec]) -> Result<Vec<PathBuf>, String> {
-    let dir = ws.fmu_dir();
+    write_systems_in(&ws.fmu_dir(), specs)
+}
+
+/// [`write_systems`] in the folder `dir` (the host-only archives' `target/fmu-host/`).
+pub fn write_systems_in(dir: &Path, specs: &[FmuSpec]) -> Result<Vec<PathBuf>, String> {
+    let dir = dir.to_path_buf();
     let mut fmus = BTreeMap::new();
     for s in specs {
         let path = dir.join(format!("{}.fmu", s.model_identifier));
