@@ -8,13 +8,15 @@
 #   docs/CROSS-TOOL.md,   .venv/bin/python scripts/cross_check.py --rebaseline          ~3-5 min
 #     reference/          (all masters, both cases; re-baselines reference/, then --doc)
 #   docs/PERFORMANCE.md   bash scripts/bench.sh, then scripts/bench_table.py table --doc ~7 min
+#     ("First result")    bash scripts/bench-first-result.sh --doc (a fresh clone's main    ~2-3 min
+#                         job, crates and wheels downloaded)
 #   docs/RELIABILITY.md   bash scripts/reliability_doc.sh (misuse table, valgrind, fuzz) ~10 min
 #   docs/CAMPAIGN.md      bash scripts/campaign-study.sh (574 runs, compiled master)      ~5 min
 #   docs/LINEARIZATION.md, cargo run --release -p fmu-host --bin linearize              (~1 s)
 #     docs/linearization.json
 #                                        * on the 2-core machine, idle, with the build done
 #
-#   bash scripts/regen-docs.sh [--only claims,momentum,cross,perf,reliability,campaign,linearization]
+#   bash scripts/regen-docs.sh [--only claims,momentum,cross,perf,first-result,reliability,campaign,linearization]
 #   bash scripts/regen-docs.sh --tiny     # every generator on a tiny configuration, into
 #                                         # copies of the documents (target/regen-tiny/);
 #                                         # tests the machinery, changes no document
@@ -27,7 +29,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$(dirname "${BASH_SOURCE[0]}")/cargo-env.sh"
 cd "$root"
-only="claims,momentum,cross,perf,reliability,campaign,linearization"
+only="claims,momentum,cross,perf,first-result,reliability,campaign,linearization"
 tiny=0
 while [ $# -gt 0 ]; do
     case "$1" in
@@ -82,6 +84,7 @@ if [ "$tiny" = 1 ]; then
             echo "== reliability: NOT TESTED: no kept outputs in $target/reliability (bash scripts/reliability_doc.sh makes them)"
         fi
     fi
+    want first-result && step first-result bash scripts/bench-first-result.sh --doc "$tmp/PERFORMANCE.md"
     want campaign && step campaign bash scripts/campaign-study.sh --tiny --out-dir "$tmp/campaign" --doc "$tmp/CAMPAIGN.md"
     want linearization && step linearization cargo run --release -q -p fmu-host --bin linearize -- \
         --doc "$tmp/LINEARIZATION.md" --json "$tmp/linearization.json" >/dev/null
@@ -100,6 +103,7 @@ else
         step perf-bench bash scripts/bench.sh
         step perf-doc "$py" scripts/bench_table.py table --doc
     fi
+    want first-result && step first-result bash scripts/bench-first-result.sh --doc
     want reliability && step reliability bash scripts/reliability_doc.sh
     want campaign && step campaign bash scripts/campaign-study.sh
     want linearization && step linearization cargo run --release -q -p fmu-host --bin linearize -- >/dev/null
