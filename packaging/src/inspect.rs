@@ -10,7 +10,11 @@
 //! - linux64 and aarch64-linux: no `GLIBC_` symbol version above 2.17;
 //! - darwin64: the install name `@rpath/<ModelIdentifier>.dylib`, and a valid ad-hoc code
 //!   signature on the arm64 slice (arm64 macOS loads nothing else), checked by hashing
-//!   every page up to the CodeDirectory's `codeLimit` ([`verify_code_signature`]).
+//!   every page up to the CodeDirectory's `codeLimit` ([`verify_code_signature`]);
+//! - reproducibility ([`check_reproducible`]): no field that differs between two builds of
+//!   the same commit (PE: no link time, no debug directory, the import directory in the
+//!   order that does not depend on the build path; Mach-O: an `LC_UUID` that is the hash of
+//!   the slice's own bytes).
 
 use crate::spec::FmuSpec;
 use crate::symbols;
@@ -375,6 +379,9 @@ pub fn check_with(platform: &str, bytes: &[u8], spec: &FmuSpec, glibc_baseline: 
     if bin.universal != universal || got != kinds {
         problems.push(format!("is {got:?} (universal {}), expected {kinds:?} (universal {universal})", bin.universal));
     }
+    if let Err(e) = check_reproducible(bytes) {
+        problems.push(e);
+    }
     for s in &bin.slices {
         let tag = format!("{} {}", s.format, s.arch);
         let ours: Vec<String> =
@@ -436,4 +443,262 @@ pub fn check_with(platform: &str, bytes: &[u8], spec: &FmuSpec, glibc_baseline: 
 /// in `bytes`.
 pub fn build_paths_in<'a>(bytes: &[u8], needles: &[&'a str]) -> Vec<&'a str> {
     needles.iter().copied().filter(|n| n.len() > 1 && bytes.windows(n.len()).any(|w| w == n.as_bytes())).collect()
+}
+
+/// The fields of a library that would differ between two builds of the same commit (in
+/// another checkout directory, by another user, at another time) if the build let them:
+///
+/// - PE: the COFF header's and the export directory's `TimeDateStamp` must be 0 (GNU ld
+///   writes the link time unless `--no-insert-timestamp`); no debug directory (its entries
+///   carry a time stamp and a PDB path); the import directory lists each DLL once, in the
+///   order of [`WINDOWS_ALLOWED_DLLS`]: the order GNU ld gives when mingw-w64's import
+///   libraries (one folder, sorted by archive name) sort before the imports of std's rlib,
+///   which the linker wrapper of [`crate::platforms::WINDOWS_LINKER_WRAPPER`] names by a
+///   relative path. A DLL linked with the rlib's absolute path lists
+///   `api-ms-win-core-synch-l1-2-0.dll` first whenever the target directory's path sorts
+///   before `/usr`, and every call through the import address table moves with it.
+/// - Mach-O (every slice): an `LC_UUID` equal to zig's hash of the slice's own bytes
+///   ([`macho_content_uuid`]), so that it carries nothing that is not in the library (a
+///   UUID hashed over a debug map with build paths and file times, stripped afterwards,
+///   differed from build to build while every other byte was equal).
+/// - ELF: nothing beyond the bytes (the linux64 library was byte-identical already).
+pub fn check_reproducible(bytes: &[u8]) -> Result<(), String> {
+    let problems = match object::FileKind::parse(bytes).map_err(|e| format!("not an object file: {e}"))? {
+        object::FileKind::Pe32 => pe_reproducibility::<object::pe::ImageNtHeaders32>(bytes)?,
+        object::FileKind::Pe64 => pe_reproducibility::<object::pe::ImageNtHeaders64>(bytes)?,
+        object::FileKind::MachO64 => macho_reproducibility(bytes)?,
+        object::FileKind::MachOFat32 => {
+            let fat = MachOFatFile32::parse(bytes).map_err(|e| format!("universal Mach-O: {e}"))?;
+            let mut problems = Vec::new();
+            for arch in fat.arches() {
+                let data = arch.data(bytes).map_err(|e| format!("universal Mach-O slice: {e}"))?;
+                problems.extend(macho_reproducibility(data)?);
+            }
+            problems
+        }
+        _ => Vec::new(),
+    };
+    if problems.is_empty() { Ok(()) } else { Err(format!("not reproducible: {}", problems.join("; "))) }
+}
+
+fn pe_reproducibility<Pe: object::read::pe::ImageNtHeaders>(bytes: &[u8]) -> Result<Vec<String>, String> {
+    use object::LittleEndian as LE;
+    use object::read::pe::PeFile;
+    let file = PeFile::<Pe>::parse(bytes).map_err(|e| format!("not a PE file: {e}"))?;
+    let mut problems = Vec::new();
+    let stamp = file.nt_headers().file_header().time_date_stamp.get(LE);
+    if stamp != 0 {
+        problems.push(format!("COFF header TimeDateStamp {stamp:#x} (the link time), expected 0"));
+    }
+    if let Some(exports) = file.export_table().map_err(|e| format!("export table: {e}"))? {
+        let stamp = exports.directory().time_date_stamp.get(LE);
+        if stamp != 0 {
+            problems.push(format!("export directory TimeDateStamp {stamp:#x}, expected 0"));
+        }
+    }
+    if file.data_directory(object::pe::IMAGE_DIRECTORY_ENTRY_DEBUG).is_some_and(|d| d.size.get(LE) != 0) {
+        problems.push("a debug directory (time stamps, PDB path)".into());
+    }
+    let mut dlls = Vec::new();
+    if let Some(imports) = file.import_table().map_err(|e| format!("import table: {e}"))? {
+        let mut descriptors = imports.descriptors().map_err(|e| format!("import table: {e}"))?;
+        while let Some(d) = descriptors.next().map_err(|e| format!("import table: {e}"))? {
+            let name = imports.name(d.name.get(LE)).map_err(|e| format!("import table: {e}"))?;
+            dlls.push(String::from_utf8_lossy(name).to_ascii_lowercase());
+        }
+    }
+    let rank = |dll: &String| WINDOWS_ALLOWED_DLLS.iter().position(|a| a == dll);
+    let ranks: Vec<Option<usize>> = dlls.iter().map(rank).collect();
+    if !ranks.windows(2).all(|w| matches!(w, [Some(a), Some(b)] if a < b)) && ranks.iter().all(Option::is_some) {
+        problems.push(format!(
+            "imports the DLLs in the order {dlls:?}, expected each once in the order {WINDOWS_ALLOWED_DLLS:?} (the \
+             order that does not depend on the path of the build)"
+        ));
+    }
+    Ok(problems)
+}
+
+/// zig's `LC_UUID` of a Mach-O file: the MD5 of each MiB of the file up to the code
+/// signature (or the end of `__LINKEDIT`), with the UUID's own 16 bytes zero, then the MD5
+/// of those digests, as an RFC 4122 version 3 UUID (zig's `calcUuid`, the scheme of LLVM's
+/// lld). `None` when the file has no `LC_UUID`.
+pub fn macho_content_uuid(slice: &[u8]) -> Result<Option<[u8; 16]>, String> {
+    let Some(lc) = macho_uuid_and_end(slice)? else { return Ok(None) };
+    let (uuid_at, end) = lc;
+    let mut data = slice.get(..end).ok_or("Mach-O shorter than its __LINKEDIT")?.to_vec();
+    data[uuid_at..uuid_at + 16].fill(0);
+    let digests: Vec<u8> = data.chunks(1 << 20).flat_map(md5).collect();
+    let mut uuid = md5(&digests);
+    uuid[6] = (uuid[6] & 0x0f) | 0x30;
+    uuid[8] = (uuid[8] & 0x3f) | 0x80;
+    Ok(Some(uuid))
+}
+
+/// The offset of the UUID in `LC_UUID` and the end of the bytes zig hashes into it (the
+/// code signature's `dataoff`, else the end of `__LINKEDIT`).
+fn macho_uuid_and_end(slice: &[u8]) -> Result<Option<(usize, usize)>, String> {
+    let le32 = |at: usize| {
+        slice
+            .get(at..at + 4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+            .ok_or_else(|| format!("Mach-O truncated at {at}"))
+    };
+    let le64 = |at: usize| {
+        slice
+            .get(at..at + 8)
+            .map(|b| u64::from_le_bytes(b.try_into().unwrap_or([0; 8])) as usize)
+            .ok_or_else(|| format!("Mach-O truncated at {at}"))
+    };
+    if le32(0)? != 0xfeed_facf {
+        return Err("not a little-endian 64-bit Mach-O".into());
+    }
+    let (mut at, mut uuid, mut codesig, mut linkedit_end) = (32usize, None, None, None);
+    for _ in 0..le32(16)? {
+        // LC_SEGMENT_64, LC_UUID, LC_CODE_SIGNATURE (<mach-o/loader.h>).
+        let (cmd, size) = (le32(at)?, le32(at + 4)?);
+        match cmd {
+            0x1b => uuid = Some(at + 8),
+            0x1d => codesig = Some(le32(at + 8)?),
+            0x19 if slice.get(at + 8..at + 19) == Some(b"__LINKEDIT\0") => {
+                linkedit_end = Some(le64(at + 40)? + le64(at + 48)?);
+            }
+            _ => {}
+        }
+        if size == 0 {
+            return Err("Mach-O load command of size 0".into());
+        }
+        at += size;
+    }
+    let end = codesig.or(linkedit_end).ok_or("Mach-O without __LINKEDIT")?;
+    Ok(uuid.map(|u| (u, end)))
+}
+
+fn macho_reproducibility(slice: &[u8]) -> Result<Vec<String>, String> {
+    let arch = match MachOFile64::<Endianness>::parse(slice).map(|f| f.architecture()) {
+        Ok(object::Architecture::Aarch64) => "arm64",
+        Ok(object::Architecture::X86_64) => "x86_64",
+        _ => "?",
+    };
+    let Some((at, _)) = macho_uuid_and_end(slice)? else {
+        return Ok(vec![format!("macho64 {arch}: no LC_UUID (newer macOS refuses a library without one)")]);
+    };
+    let stored = &slice[at..at + 16];
+    let want = macho_content_uuid(slice)?.unwrap_or_default();
+    if stored == want {
+        return Ok(Vec::new());
+    }
+    let hex = |b: &[u8]| b.iter().map(|b| format!("{b:02x}")).collect::<String>();
+    Ok(vec![format!(
+        "macho64 {arch}: LC_UUID {} is not the hash of the slice's bytes ({}): it was hashed over other bytes \
+         (a debug map with build paths and file times, stripped after the link)",
+        hex(stored),
+        hex(&want)
+    )])
+}
+
+/// MD5 (RFC 1321) of `data`: zig's `LC_UUID` is made of MD5 digests ([`macho_content_uuid`]).
+pub fn md5(data: &[u8]) -> [u8; 16] {
+    const S: [u32; 64] = [
+        7, 12, 17, 22, 7, 12, 17, 22, 7, 12, 17, 22, 7, 12, 17, 22, 5, 9, 14, 20, 5, 9, 14, 20, 5, 9, 14, 20, 5, 9, 14,
+        20, 4, 11, 16, 23, 4, 11, 16, 23, 4, 11, 16, 23, 4, 11, 16, 23, 6, 10, 15, 21, 6, 10, 15, 21, 6, 10, 15, 21, 6,
+        10, 15, 21,
+    ];
+    // K[i] = floor(2^32 |sin(i + 1)|)
+    const K: [u32; 64] = [
+        0xd76a_a478,
+        0xe8c7_b756,
+        0x2420_70db,
+        0xc1bd_ceee,
+        0xf57c_0faf,
+        0x4787_c62a,
+        0xa830_4613,
+        0xfd46_9501,
+        0x6980_98d8,
+        0x8b44_f7af,
+        0xffff_5bb1,
+        0x895c_d7be,
+        0x6b90_1122,
+        0xfd98_7193,
+        0xa679_438e,
+        0x49b4_0821,
+        0xf61e_2562,
+        0xc040_b340,
+        0x265e_5a51,
+        0xe9b6_c7aa,
+        0xd62f_105d,
+        0x0244_1453,
+        0xd8a1_e681,
+        0xe7d3_fbc8,
+        0x21e1_cde6,
+        0xc337_07d6,
+        0xf4d5_0d87,
+        0x455a_14ed,
+        0xa9e3_e905,
+        0xfcef_a3f8,
+        0x676f_02d9,
+        0x8d2a_4c8a,
+        0xfffa_3942,
+        0x8771_f681,
+        0x6d9d_6122,
+        0xfde5_380c,
+        0xa4be_ea44,
+        0x4bde_cfa9,
+        0xf6bb_4b60,
+        0xbebf_bc70,
+        0x289b_7ec6,
+        0xeaa1_27fa,
+        0xd4ef_3085,
+        0x0488_1d05,
+        0xd9d4_d039,
+        0xe6db_99e5,
+        0x1fa2_7cf8,
+        0xc4ac_5665,
+        0xf429_2244,
+        0x432a_ff97,
+        0xab94_23a7,
+        0xfc93_a039,
+        0x655b_59c3,
+        0x8f0c_cc92,
+        0xffef_f47d,
+        0x8584_5dd1,
+        0x6fa8_7e4f,
+        0xfe2c_e6e0,
+        0xa301_4314,
+        0x4e08_11a1,
+        0xf753_7e82,
+        0xbd3a_f235,
+        0x2ad7_d2bb,
+        0xeb86_d391,
+    ];
+    let mut msg = data.to_vec();
+    let bits = (data.len() as u64).wrapping_mul(8);
+    msg.push(0x80);
+    while msg.len() % 64 != 56 {
+        msg.push(0);
+    }
+    msg.extend_from_slice(&bits.to_le_bytes());
+    let mut h: [u32; 4] = [0x6745_2301, 0xefcd_ab89, 0x98ba_dcfe, 0x1032_5476];
+    for block in msg.chunks(64) {
+        let m: Vec<u32> = block.chunks(4).map(|w| u32::from_le_bytes([w[0], w[1], w[2], w[3]])).collect();
+        let [mut a, mut b, mut c, mut d] = h;
+        for i in 0..64 {
+            let (f, g) = match i / 16 {
+                0 => ((b & c) | (!b & d), i),
+                1 => ((d & b) | (!d & c), (5 * i + 1) % 16),
+                2 => (b ^ c ^ d, (3 * i + 5) % 16),
+                _ => (c ^ (b | !d), (7 * i) % 16),
+            };
+            let f = f.wrapping_add(a).wrapping_add(K[i]).wrapping_add(m[g]);
+            a = d;
+            d = c;
+            c = b;
+            b = b.wrapping_add(f.rotate_left(S[i]));
+        }
+        h = [h[0].wrapping_add(a), h[1].wrapping_add(b), h[2].wrapping_add(c), h[3].wrapping_add(d)];
+    }
+    let mut out = [0u8; 16];
+    for (i, w) in h.iter().enumerate() {
+        out[4 * i..4 * i + 4].copy_from_slice(&w.to_le_bytes());
+    }
+    out
 }

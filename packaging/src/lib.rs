@@ -33,6 +33,7 @@ pub mod cargo;
 pub mod inspect;
 pub mod platforms;
 pub mod spec;
+pub mod sums;
 pub mod symbols;
 pub mod tools;
 // The two wings.
@@ -238,6 +239,8 @@ pub fn package_with(ws: &Workspace, specs: &[FmuSpec], host_only: bool) -> Resul
         }
     }
     written.extend(written3);
+    // Their SHA-256: printed, and written beside them as `SHA256SUMS` ([`sums`]).
+    written.push(sums::write_and_print(ws, &written)?);
     if host_only {
         let (platform, _) = cargo::host_platform()?;
         let note = dir.join(HOST_ONLY_NOTE);

@@ -22,15 +22,19 @@ options:
                                platform, not the release archives) and no cross-check layout
   --update-model-descriptions  also rewrite the checked-in modelDescription/<ModelIdentifier>.xml
                                and modelDescription/fmi3/<ModelIdentifier>.xml
+  --update-sha256sums          also rewrite the checked-in SHA256SUMS with the SHA-256 of the
+                               release archives just built (not with --host-only)
   -h, --help                   print this help
 ";
 
 fn main() -> ExitCode {
     let mut update = false;
+    let mut update_sums = false;
     let mut host_only = std::env::var_os("PACKAGING_HOST_ONLY").is_some_and(|v| v == "1");
     for arg in std::env::args().skip(1) {
         match arg.as_str() {
             "--update-model-descriptions" => update = true,
+            "--update-sha256sums" => update_sums = true,
             "--host-only" => host_only = true,
             "-h" | "--help" => {
                 print!("{USAGE}");
@@ -42,7 +46,7 @@ fn main() -> ExitCode {
             }
         }
     }
-    match run(update, host_only) {
+    match run(update, host_only).and_then(|()| sha256sums(update_sums, host_only)) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("packaging: error: {e}");
@@ -96,6 +100,34 @@ fn run(update: bool, host_only: bool) -> Result<(), String> {
         for dir in packaging::crosscheck::write_layout(&ws, &specs)? {
             eprintln!("packaging: wrote {}/", relative(&ws, &dir));
         }
+    }
+    Ok(())
+}
+
+/// After the build: with `update`, rewrites the checked-in `SHA256SUMS` with the sums of
+/// the release archives; else warns when they are not the ones it records.
+fn sha256sums(update: bool, host_only: bool) -> Result<(), String> {
+    if host_only {
+        return if update {
+            Err("--update-sha256sums records the release archives: run it without --host-only".into())
+        } else {
+            Ok(())
+        };
+    }
+    let ws = Workspace::locate()?;
+    if update {
+        if let Some(path) = packaging::sums::update_checked_in(&ws)? {
+            eprintln!("packaging: wrote {}", relative(&ws, &path));
+        }
+        return Ok(());
+    }
+    match packaging::sums::compare_checked_in(&ws, &packaging::sums::release_sums(&ws)?) {
+        CheckedIn::Matches => {}
+        CheckedIn::Missing(p) | CheckedIn::Differs(p) => eprintln!(
+            "packaging: warning: {} does not record these archives; refresh it with `{}`",
+            relative(&ws, &p),
+            packaging::sums::UPDATE_COMMAND
+        ),
     }
     Ok(())
 }

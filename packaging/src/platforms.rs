@@ -25,6 +25,12 @@
 //! would otherwise name `<cargo home>/registry/src/...`), and the Mach-O install name is
 //! set at link time to `@rpath/<ModelIdentifier>.dylib` (not the build path; editing it
 //! after linking would void the linker's ad-hoc signature, which arm64 macOS requires).
+//!
+//! The libraries are the same bytes wherever and by whomever they are built: the Windows
+//! builds link through a wrapper that names the files of the target directory relatively
+//! ([`WINDOWS_LINKER_WRAPPER`]: GNU ld orders the import directory by archive path), and
+//! the macOS builds get no debug map from zig (`-Wl,-S`, whose paths and file times went
+//! into `LC_UUID`); [`crate::inspect::check_reproducible`] checks both on every build.
 
 use crate::cargo::{self, Build, Workspace};
 use crate::spec::FmuSpec;
@@ -249,16 +255,102 @@ pub fn macos_deployment_target(cargo_target: &str) -> Option<&'static str> {
 }
 
 /// The final-rustc arguments of one library for one target.
-fn rustc_args(target: &Target, spec: &FmuSpec) -> Vec<String> {
+fn rustc_args(ws: &Workspace, target: &Target, spec: &FmuSpec) -> Result<Vec<String>, String> {
     if target.cargo_target.contains("apple-darwin") {
-        vec!["-C".into(), format!("link-arg=-Wl,-install_name,{}", install_name(spec))]
+        Ok(vec![
+            "-C".into(),
+            format!("link-arg=-Wl,-install_name,{}", install_name(spec)),
+            // zig writes a debug map (N_SO/N_OSO stabs) naming the object file rustc links,
+            // by its absolute path in the target directory and its modification time, and
+            // hashes the whole file into LC_UUID; rustc's strip (`rust-objcopy
+            // --strip-debug`) then removes the stabs but keeps that UUID, which so differed
+            // between builds. `-S`: no debug map, so the UUID is the hash of the library's
+            // own bytes; `strip=none`: nothing left to strip, the library is zig's output
+            // with the UUID and the ad-hoc signature zig wrote (inspect checks both).
+            "-C".into(),
+            "link-arg=-Wl,-S".into(),
+            "-C".into(),
+            "strip=none".into(),
+        ])
     } else if target.cargo_target.contains("windows-gnu") {
-        // GNU ld writes the link time into the COFF header and the export directory
-        // unless told not to: the same sources would give other bytes on every link.
-        vec!["-C".into(), "link-arg=-Wl,--no-insert-timestamp".into()]
+        Ok(vec![
+            // GNU ld writes the link time into the COFF header and the export directory
+            // unless told not to: the same sources would give other bytes on every link.
+            "-C".into(),
+            "link-arg=-Wl,--no-insert-timestamp".into(),
+            "-C".into(),
+            format!("linker={}", windows_linker(ws, target)?.display()),
+        ])
     } else {
-        Vec::new()
+        Ok(Vec::new())
     }
+}
+
+/// The mingw-w64 gcc of a windows-gnu target (`x86_64-w64-mingw32-gcc`,
+/// `i686-w64-mingw32-gcc`).
+pub fn mingw_gcc(cargo_target: &str) -> String {
+    let arch = cargo_target.split('-').next().unwrap_or(cargo_target);
+    format!("{arch}-w64-mingw32-gcc")
+}
+
+/// The linker wrapper of the windows-gnu builds: runs mingw-w64's gcc in the folder of
+/// the output (`-o`), with the arguments that name files in that folder made relative.
+///
+/// GNU ld's PE linker script sorts the `.idata$N` sections (the import directory and the
+/// import address table) by the path of the archive they come from, as the command line
+/// names it (`KEEP (SORT(*)(.idata$2))`, for dlltool's import libraries). The imports of
+/// `api-ms-win-core-synch-l1-2-0.dll` come from std's rlib, which rustc passes as a copy
+/// in `<target>/<triple>/release/deps/rustcXXXXXX/`, the others from mingw-w64's import
+/// libraries under `/usr`: the DLL listed api-ms-win-core-synch first when the target
+/// directory's path sorted before `/usr` (`/tmp/...`, `/home/...`) and last when it sorted
+/// after (`/work/...`), and every call through the import address table moved with it.
+/// Named relatively, the rlib's path sorts after every absolute path wherever the
+/// checkout is. (rustc passes no response file on Linux unless the command line is too
+/// long for the kernel; the wrapper refuses one rather than link another order.)
+pub const WINDOWS_LINKER_WRAPPER: &str = r#"#!/bin/sh
+# Written by packaging (packaging/src/platforms.rs, windows_linker): runs GCC in the folder
+# of the output with the paths inside it made relative, so that GNU ld's sort of the
+# .idata sections by archive path does not depend on where the target directory is.
+set -eu
+out=
+prev=
+for a in "$@"; do
+    case $a in @*) echo "packaging linker wrapper: response file $a not supported" >&2; exit 1 ;; esac
+    if [ "$prev" = "-o" ]; then out=$a; fi
+    prev=$a
+done
+if [ -z "$out" ]; then exec GCC "$@"; fi
+dir=$(dirname "$out")
+for a in "$@"; do
+    shift
+    case $a in
+        "$dir"/*) a=${a#"$dir"/} ;;
+        -Wl,"$dir"/*) a=-Wl,${a#-Wl,"$dir"/} ;;
+        -Wl,--out-implib="$dir"/*) a=-Wl,--out-implib=${a#-Wl,--out-implib="$dir"/} ;;
+    esac
+    set -- "$@" "$a"
+done
+cd "$dir"
+exec GCC "$@"
+"#;
+
+/// Writes the [`WINDOWS_LINKER_WRAPPER`] of `target` to
+/// `<target>/packaging-linkers/<gcc>` (named like the gcc, so that rustc infers the GNU
+/// linker flavour) and returns its path.
+fn windows_linker(ws: &Workspace, target: &Target) -> Result<PathBuf, String> {
+    let gcc = mingw_gcc(target.cargo_target);
+    let path = ws.target_dir.join("packaging-linkers").join(&gcc);
+    let text = WINDOWS_LINKER_WRAPPER.replace("GCC", &gcc);
+    if std::fs::read(&path).ok().as_deref() != Some(text.as_bytes()) {
+        crate::write_atomically(&path, text.as_bytes())?;
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o755))
+            .map_err(|e| format!("chmod {}: {e}", path.display()))?;
+    }
+    Ok(path)
 }
 
 /// Merges Mach-O slices into one universal file with `llvm-lipo -create`.
@@ -293,7 +385,9 @@ pub fn build(
         let mut per_target = Vec::new();
         for target in platform.targets {
             eprintln!("packaging: building for {} ({})", platform.name, target.cargo_target);
-            let libs = cargo::build_libraries_with(ws, specs, &build_of(ws, target), &|s| rustc_args(target, s))?;
+            let args: BTreeMap<&str, Vec<String>> =
+                specs.iter().map(|s| Ok((s.lib_name, rustc_args(ws, target, s)?))).collect::<Result<_, String>>()?;
+            let libs = cargo::build_libraries_with(ws, specs, &build_of(ws, target), &|s| args[s.lib_name].clone())?;
             per_target.push(libs);
         }
         for spec in specs {
