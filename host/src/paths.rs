@@ -4,6 +4,11 @@
 //! `<target>` is `$CARGO_TARGET_DIR` if set, else `target/` of the workspace root (the parent
 //! of this crate's directory). The tests never build or package anything themselves: they
 //! test the archive a user gets.
+//!
+//! `AUVCMG_FMU_DIR` names another folder of archives (relative to the workspace root, or
+//! absolute): `AUVCMG_FMU_DIR=target/fmu-host` runs a tool or a quick test on the archives
+//! of `cargo run --release -p packaging -- --host-only`, which carry this machine's
+//! platform alone and are kept apart from the release archives.
 
 use std::path::{Path, PathBuf};
 
@@ -34,10 +39,17 @@ pub fn target_dir() -> PathBuf {
     }
 }
 
-/// Where `cargo run --release -p packaging` writes the real FMUs.
+/// Where `cargo run --release -p packaging` writes the real FMUs, or `$AUVCMG_FMU_DIR`.
 pub fn fmu_dir() -> PathBuf {
-    target_dir().join("fmu")
+    match std::env::var_os(FMU_DIR_VAR).filter(|s| !s.is_empty()).map(PathBuf::from) {
+        Some(dir) if dir.is_absolute() => dir,
+        Some(dir) => workspace_root().join(dir),
+        None => target_dir().join("fmu"),
+    }
 }
+
+/// The environment variable that overrides [`fmu_dir`].
+pub const FMU_DIR_VAR: &str = "AUVCMG_FMU_DIR";
 
 /// The path where packaging writes `<model_identifier>.fmu` (whether or not it exists).
 pub fn fmu_path(model_identifier: &str) -> PathBuf {

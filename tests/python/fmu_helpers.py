@@ -20,7 +20,9 @@ import pytest
 
 TESTS_PY_DIR = Path(__file__).resolve().parent
 REPO_ROOT = TESTS_PY_DIR.parents[1]
-FMU_DIR = REPO_ROOT / "target" / "fmu"
+# AUVCMG_FMU_DIR (relative to the repo root, or absolute) names another folder of archives, as
+# for the Rust side (host/src/paths.rs): target/fmu-host for the host-only archives.
+FMU_DIR = REPO_ROOT / (os.environ.get("AUVCMG_FMU_DIR") or "target/fmu")
 PLANT_FMU = FMU_DIR / "AuvCmgPlant.fmu"
 CONTROLLER_FMU = FMU_DIR / "FtcesoSmcController.fmu"
 EXPECTED_FMUS = (PLANT_FMU, CONTROLLER_FMU)
