@@ -5,7 +5,7 @@
 # the win64/win32 import directory), each with its own venv (ziglang, cargo-zigbuild
 # copied from .venv) and its own cold target directory, runs the full packaging in each,
 # one after the other, and compares the four release archives and every library in them
-# byte for byte. Exits 1 on any difference. About 2 x 11 minutes on 2 cores: not in the
+# byte for byte. Exits 1 on any difference. About 2 x 6-9 minutes on 2 cores: not in the
 # suite (scripts/test.sh), whose proof is the check of every library on every packaging
 # build (packaging/src/inspect.rs, check_reproducible; tests in packaging/tests/reproducible.rs).
 #
