@@ -22,7 +22,8 @@
  * value reference of a variable and its number of elements, N = 1 when left out.)
  * Exit status 0 on success, 1 on any non-OK status or flag, 2 on bad arguments.
  *
- * The FMI 3.0 types and function types are declared here (no header of the standard).
+ * The FMI 3.0 types are declared in fmi3_types.h, the function types here (no header of the
+ * standard).
  */
 #include <stdbool.h>
 #include <stdint.h>
@@ -50,15 +51,8 @@ static void (*lib_sym(Lib lib, const char *name))(void) {
 static void lib_error(const char *path) { fprintf(stderr, "fmi3_master: dlopen(%s) failed: %s\n", path, dlerror()); }
 #endif
 
-typedef void *fmi3Instance;
-typedef void *fmi3InstanceEnvironment;
-typedef uint32_t fmi3ValueReference;
-typedef double fmi3Float64;
-typedef bool fmi3Boolean;
-typedef const char *fmi3String;
-typedef enum { fmi3OK, fmi3Warning, fmi3Discard, fmi3Error, fmi3Fatal } fmi3Status;
+#include "fmi3_types.h"
 
-typedef void (*fmi3LogMessageCallback)(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String);
 typedef void (*fmi3IntermediateUpdateCallback)(fmi3InstanceEnvironment, fmi3Float64, fmi3Boolean, fmi3Boolean,
                                                fmi3Boolean, fmi3Boolean, fmi3Boolean *, fmi3Float64 *);
 
@@ -66,8 +60,6 @@ typedef fmi3Instance (*InstantiateCoSimulationT)(fmi3String, fmi3String, fmi3Str
                                                  fmi3Boolean, fmi3Boolean, const fmi3ValueReference[], size_t,
                                                  fmi3InstanceEnvironment, fmi3LogMessageCallback,
                                                  fmi3IntermediateUpdateCallback);
-typedef fmi3Status (*EnterInitializationModeT)(fmi3Instance, fmi3Boolean, fmi3Float64, fmi3Float64, fmi3Boolean,
-                                               fmi3Float64);
 typedef fmi3Status (*InstT)(fmi3Instance);
 typedef void (*FreeInstanceT)(fmi3Instance);
 typedef fmi3Status (*GetFloat64T)(fmi3Instance, const fmi3ValueReference[], size_t, fmi3Float64[], size_t);

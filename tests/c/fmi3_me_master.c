@@ -36,7 +36,8 @@
  * with %.17g. Exit status 0 when STOP was reached, 1 on a failure (CVODE's flag or the
  * FMI status on stderr), 2 on bad arguments.
  *
- * The FMI 3.0 types and function types are declared here (no header of the standard).
+ * The FMI 3.0 types are declared in fmi3_types.h, the function types here (no header of the
+ * standard).
  */
 #include <dlfcn.h>
 #include <math.h>
@@ -51,19 +52,10 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-typedef void *fmi3Instance;
-typedef void *fmi3InstanceEnvironment;
-typedef uint32_t fmi3ValueReference;
-typedef double fmi3Float64;
-typedef bool fmi3Boolean;
-typedef const char *fmi3String;
-typedef enum { fmi3OK, fmi3Warning, fmi3Discard, fmi3Error, fmi3Fatal } fmi3Status;
-typedef void (*fmi3LogMessageCallback)(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String);
+#include "fmi3_types.h"
 
 typedef fmi3Instance (*InstantiateModelExchangeT)(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean,
                                                   fmi3InstanceEnvironment, fmi3LogMessageCallback);
-typedef fmi3Status (*EnterInitializationModeT)(fmi3Instance, fmi3Boolean, fmi3Float64, fmi3Float64, fmi3Boolean,
-                                               fmi3Float64);
 typedef fmi3Status (*InstT)(fmi3Instance);
 typedef void (*FreeInstanceT)(fmi3Instance);
 typedef fmi3Status (*GetFloat64T)(fmi3Instance, const fmi3ValueReference[], size_t, fmi3Float64[], size_t);
