@@ -25,7 +25,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use auv_cmg_plant::Plant;
 use fmu_runtime::Model;
 use fmu_runtime::ffi::{self, fmi2CallbackFunctions, fmi2Component};
-use fmu_runtime::instance::Func;
+use fmu_runtime::instance::{Func, Standard};
 use fmu_runtime::vars::{Causality, VarType};
 use ftceso_smc_controller::Controller;
 
@@ -40,10 +40,10 @@ macro_rules! abi {
                 unsafe { ffi::setup_experiment::<M>(c, a, b, t0, d, t1) }
             }
             pub unsafe fn fmi2EnterInitializationMode(c: fmi2Component) -> u32 {
-                unsafe { ffi::simple::<M>(c, Func::EnterInitializationMode) }
+                unsafe { ffi::simple::<M>(Standard::Fmi2, c, Func::EnterInitializationMode) }
             }
             pub unsafe fn fmi2ExitInitializationMode(c: fmi2Component) -> u32 {
-                unsafe { ffi::simple::<M>(c, Func::ExitInitializationMode) }
+                unsafe { ffi::simple::<M>(Standard::Fmi2, c, Func::ExitInitializationMode) }
             }
             pub unsafe fn fmi2GetReal(c: fmi2Component, vr: *const u32, n: usize, v: *mut f64) -> u32 {
                 unsafe { ffi::get_real::<M>(c, vr, n, v) }

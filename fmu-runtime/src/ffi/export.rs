@@ -36,7 +36,7 @@ macro_rules! export_fmi2 {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
             use super::*;
             use $crate::ffi::*;
-            use $crate::instance::Func;
+            use $crate::instance::{Func, Standard};
             type M = $model;
 
             #[cfg_attr($unmangled, unsafe(no_mangle))]
@@ -55,7 +55,7 @@ macro_rules! export_fmi2 {
                 cats: *const fmi2String,
             ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { set_debug_logging::<M>(c, on, n, cats) }
+                unsafe { set_debug_logging::<M>(Standard::Fmi2, c, on != fmi2False, n, cats) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2Instantiate(
@@ -92,22 +92,22 @@ macro_rules! export_fmi2 {
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
-                unsafe { simple::<M>(c, Func::EnterInitializationMode) }
+                unsafe { simple::<M>(Standard::Fmi2, c, Func::EnterInitializationMode) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
-                unsafe { simple::<M>(c, Func::ExitInitializationMode) }
+                unsafe { simple::<M>(Standard::Fmi2, c, Func::ExitInitializationMode) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
-                unsafe { simple::<M>(c, Func::Terminate) }
+                unsafe { simple::<M>(Standard::Fmi2, c, Func::Terminate) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
-                unsafe { simple::<M>(c, Func::Reset) }
+                unsafe { simple::<M>(Standard::Fmi2, c, Func::Reset) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetReal(
@@ -192,17 +192,17 @@ macro_rules! export_fmi2 {
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { get_fmu_state::<M>(c, s) }
+                unsafe { get_fmu_state::<M>(Standard::Fmi2, c, s) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { set_fmu_state::<M>(c, s) }
+                unsafe { set_fmu_state::<M>(Standard::Fmi2, c, s) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { free_fmu_state::<M>(c, s) }
+                unsafe { free_fmu_state::<M>(Standard::Fmi2, c, s) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
@@ -211,7 +211,7 @@ macro_rules! export_fmi2 {
                 n: *mut usize,
             ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { serialized_fmu_state_size::<M>(c, s, n) }
+                unsafe { serialized_fmu_state_size::<M>(Standard::Fmi2, c, s, n) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(
@@ -221,7 +221,7 @@ macro_rules! export_fmi2 {
                 n: usize,
             ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { serialize_fmu_state::<M>(c, s, b, n) }
+                unsafe { serialize_fmu_state::<M>(Standard::Fmi2, c, s, b, n) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
@@ -231,7 +231,7 @@ macro_rules! export_fmi2 {
                 s: *mut fmi2FMUstate,
             ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { deserialize_fmu_state::<M>(c, b, n, s) }
+                unsafe { deserialize_fmu_state::<M>(Standard::Fmi2, c, b, n, s) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
@@ -259,6 +259,7 @@ macro_rules! export_fmi2 {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe {
                     unsupported::<M>(
+                        Standard::Fmi2,
                         c,
                         Func::SetRealInputDerivatives,
                         "canInterpolateInputs is false: inputs are held over a step",
@@ -274,7 +275,9 @@ macro_rules! export_fmi2 {
                 _v: *mut fmi2Real,
             ) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
-                unsafe { unsupported::<M>(c, Func::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0") }
+                unsafe {
+                    unsupported::<M>(Standard::Fmi2, c, Func::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0")
+                }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2DoStep(
@@ -289,7 +292,7 @@ macro_rules! export_fmi2 {
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
-                unsafe { simple::<M>(c, Func::CancelStep) }
+                unsafe { simple::<M>(Standard::Fmi2, c, Func::CancelStep) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetStatus(
@@ -344,7 +347,7 @@ macro_rules! export_fmi2 {
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
-                unsafe { simple::<M>(c, Func::EnterEventMode) }
+                unsafe { simple::<M>(Standard::Fmi2, c, Func::EnterEventMode) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, e: *mut fmi2EventInfo) -> fmi2Status {
@@ -354,7 +357,7 @@ macro_rules! export_fmi2 {
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
-                unsafe { simple::<M>(c, Func::EnterContinuousTimeMode) }
+                unsafe { simple::<M>(Standard::Fmi2, c, Func::EnterContinuousTimeMode) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
@@ -369,7 +372,7 @@ macro_rules! export_fmi2 {
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
-                unsafe { set_time::<M>(c, t) }
+                unsafe { set_time::<M>(Standard::Fmi2, c, t) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetContinuousStates(
@@ -378,12 +381,12 @@ macro_rules! export_fmi2 {
                 n: usize,
             ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { set_continuous_states::<M>(c, x, n) }
+                unsafe { set_continuous_states::<M>(Standard::Fmi2, c, x, n) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, n: usize) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { get_real_vector::<M>(c, Func::GetDerivatives, dx, n) }
+                unsafe { get_real_vector::<M>(Standard::Fmi2, c, Func::GetDerivatives, dx, n) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetEventIndicators(
@@ -392,7 +395,7 @@ macro_rules! export_fmi2 {
                 n: usize,
             ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { get_real_vector::<M>(c, Func::GetEventIndicators, z, n) }
+                unsafe { get_real_vector::<M>(Standard::Fmi2, c, Func::GetEventIndicators, z, n) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetContinuousStates(
@@ -401,7 +404,7 @@ macro_rules! export_fmi2 {
                 n: usize,
             ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { get_real_vector::<M>(c, Func::GetContinuousStates, x, n) }
+                unsafe { get_real_vector::<M>(Standard::Fmi2, c, Func::GetContinuousStates, x, n) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
@@ -410,7 +413,7 @@ macro_rules! export_fmi2 {
                 n: usize,
             ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { get_real_vector::<M>(c, Func::GetNominalsOfContinuousStates, x, n) }
+                unsafe { get_real_vector::<M>(Standard::Fmi2, c, Func::GetNominalsOfContinuousStates, x, n) }
             }
 
             /// This model's functions as the standard's function table, for masters in the

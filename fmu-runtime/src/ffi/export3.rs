@@ -34,7 +34,7 @@ macro_rules! export_fmi3 {
             #[allow(clippy::too_many_arguments)]
             pub unsafe extern "C" fn fmi3SetDebugLogging(c: fmi3Instance, on: fmi3Boolean, n: usize, cats: *const fmi3String) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { set_debug_logging_in::<M>(Standard::Fmi3, c, on, n, cats) }
+                unsafe { set_debug_logging::<M>(Standard::Fmi3, c, on, n, cats) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
@@ -71,27 +71,27 @@ macro_rules! export_fmi3 {
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3ExitInitializationMode(c: fmi3Instance) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { simple_in::<M>(Standard::Fmi3, c, Func::ExitInitializationMode) }
+                unsafe { simple::<M>(Standard::Fmi3, c, Func::ExitInitializationMode) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { simple_in::<M>(Standard::Fmi3, c, Func::EnterEventMode) }
+                unsafe { simple::<M>(Standard::Fmi3, c, Func::EnterEventMode) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3Terminate(c: fmi3Instance) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { simple_in::<M>(Standard::Fmi3, c, Func::Terminate) }
+                unsafe { simple::<M>(Standard::Fmi3, c, Func::Terminate) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { simple_in::<M>(Standard::Fmi3, c, Func::Reset) }
+                unsafe { simple::<M>(Standard::Fmi3, c, Func::Reset) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { simple_in::<M>(Standard::Fmi3, c, Func::EnterContinuousTimeMode) }
+                unsafe { simple::<M>(Standard::Fmi3, c, Func::EnterContinuousTimeMode) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
@@ -275,34 +275,34 @@ macro_rules! export_fmi3 {
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3GetFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { get_fmu_state_in::<M>(Standard::Fmi3, c, s) }
+                unsafe { get_fmu_state::<M>(Standard::Fmi3, c, s) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3SetFMUState(c: fmi3Instance, s: fmi3FMUState) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { set_fmu_state_in::<M>(Standard::Fmi3, c, s) }
+                unsafe { set_fmu_state::<M>(Standard::Fmi3, c, s) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3FreeFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { free_fmu_state_in::<M>(Standard::Fmi3, c, s) }
+                unsafe { free_fmu_state::<M>(Standard::Fmi3, c, s) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3SerializedFMUStateSize(c: fmi3Instance, s: fmi3FMUState, size: *mut usize) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { serialized_fmu_state_size_in::<M>(Standard::Fmi3, c, s, size) }
+                unsafe { serialized_fmu_state_size::<M>(Standard::Fmi3, c, s, size) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
             pub unsafe extern "C" fn fmi3SerializeFMUState(c: fmi3Instance, s: fmi3FMUState, bytes: *mut fmi3Byte, size: usize) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { serialize_fmu_state_in::<M>(Standard::Fmi3, c, s, bytes.cast(), size) }
+                unsafe { serialize_fmu_state::<M>(Standard::Fmi3, c, s, bytes.cast(), size) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
             pub unsafe extern "C" fn fmi3DeserializeFMUState(c: fmi3Instance, bytes: *const fmi3Byte, size: usize, s: *mut fmi3FMUState) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { deserialize_fmu_state_in::<M>(Standard::Fmi3, c, bytes.cast(), size, s) }
+                unsafe { deserialize_fmu_state::<M>(Standard::Fmi3, c, bytes.cast(), size, s) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
@@ -314,70 +314,70 @@ macro_rules! export_fmi3 {
             #[allow(clippy::too_many_arguments)]
             pub unsafe extern "C" fn fmi3GetAdjointDerivative(c: fmi3Instance, _unknowns: *const fmi3ValueReference, _n_unknowns: usize, _knowns: *const fmi3ValueReference, _n_knowns: usize, _seed: *const fmi3Float64, _n_seed: usize, _sensitivity: *mut fmi3Float64, _n_sensitivity: usize) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported3::<M>(c, Func::GetAdjointDerivative, "providesAdjointDerivatives is false (the derivatives of this FMU are forward-mode: use fmi3GetDirectionalDerivative)") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::GetAdjointDerivative, "providesAdjointDerivatives is false (the derivatives of this FMU are forward-mode: use fmi3GetDirectionalDerivative)") }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported3::<M>(c, Func::EnterConfigurationMode, "this FMU has no structural parameters, so no Configuration Mode") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::EnterConfigurationMode, "this FMU has no structural parameters, so no Configuration Mode") }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported3::<M>(c, Func::ExitConfigurationMode, "this FMU has no structural parameters, so no Configuration Mode") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::ExitConfigurationMode, "this FMU has no structural parameters, so no Configuration Mode") }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
             pub unsafe extern "C" fn fmi3GetIntervalDecimal(c: fmi3Instance, _vr: *const fmi3ValueReference, _n: usize, _intervals: *mut fmi3Float64, _qualifiers: *mut u32) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported3::<M>(c, Func::Clocks("fmi3GetIntervalDecimal"), "this FMU has no clocks") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::Clocks("fmi3GetIntervalDecimal"), "this FMU has no clocks") }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
             pub unsafe extern "C" fn fmi3GetIntervalFraction(c: fmi3Instance, _vr: *const fmi3ValueReference, _n: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64, _qualifiers: *mut u32) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported3::<M>(c, Func::Clocks("fmi3GetIntervalFraction"), "this FMU has no clocks") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::Clocks("fmi3GetIntervalFraction"), "this FMU has no clocks") }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
             pub unsafe extern "C" fn fmi3GetShiftDecimal(c: fmi3Instance, _vr: *const fmi3ValueReference, _n: usize, _shifts: *mut fmi3Float64) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported3::<M>(c, Func::Clocks("fmi3GetShiftDecimal"), "this FMU has no clocks") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::Clocks("fmi3GetShiftDecimal"), "this FMU has no clocks") }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
             pub unsafe extern "C" fn fmi3GetShiftFraction(c: fmi3Instance, _vr: *const fmi3ValueReference, _n: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported3::<M>(c, Func::Clocks("fmi3GetShiftFraction"), "this FMU has no clocks") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::Clocks("fmi3GetShiftFraction"), "this FMU has no clocks") }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
             pub unsafe extern "C" fn fmi3SetIntervalDecimal(c: fmi3Instance, _vr: *const fmi3ValueReference, _n: usize, _intervals: *const fmi3Float64) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported3::<M>(c, Func::Clocks("fmi3SetIntervalDecimal"), "this FMU has no clocks") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::Clocks("fmi3SetIntervalDecimal"), "this FMU has no clocks") }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
             pub unsafe extern "C" fn fmi3SetIntervalFraction(c: fmi3Instance, _vr: *const fmi3ValueReference, _n: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported3::<M>(c, Func::Clocks("fmi3SetIntervalFraction"), "this FMU has no clocks") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::Clocks("fmi3SetIntervalFraction"), "this FMU has no clocks") }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
             pub unsafe extern "C" fn fmi3SetShiftDecimal(c: fmi3Instance, _vr: *const fmi3ValueReference, _n: usize, _shifts: *const fmi3Float64) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported3::<M>(c, Func::Clocks("fmi3SetShiftDecimal"), "this FMU has no clocks") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::Clocks("fmi3SetShiftDecimal"), "this FMU has no clocks") }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
             pub unsafe extern "C" fn fmi3SetShiftFraction(c: fmi3Instance, _vr: *const fmi3ValueReference, _n: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported3::<M>(c, Func::Clocks("fmi3SetShiftFraction"), "this FMU has no clocks") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::Clocks("fmi3SetShiftFraction"), "this FMU has no clocks") }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: fmi3Instance) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported3::<M>(c, Func::EvaluateDiscreteStates, "providesEvaluateDiscreteStates is false (this FMU has no clocks)") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::EvaluateDiscreteStates, "providesEvaluateDiscreteStates is false (this FMU has no clocks)") }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
@@ -394,32 +394,32 @@ macro_rules! export_fmi3 {
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, t: fmi3Float64) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { set_time_in::<M>(Standard::Fmi3, c, t) }
+                unsafe { set_time::<M>(Standard::Fmi3, c, t) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3SetContinuousStates(c: fmi3Instance, x: *const fmi3Float64, n: usize) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { set_continuous_states_in::<M>(Standard::Fmi3, c, x, n) }
+                unsafe { set_continuous_states::<M>(Standard::Fmi3, c, x, n) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(c: fmi3Instance, out: *mut fmi3Float64, n: usize) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { get_real_vector_in::<M>(Standard::Fmi3, c, Func::GetDerivatives, out, n) }
+                unsafe { get_real_vector::<M>(Standard::Fmi3, c, Func::GetDerivatives, out, n) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3GetEventIndicators(c: fmi3Instance, out: *mut fmi3Float64, n: usize) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { get_real_vector_in::<M>(Standard::Fmi3, c, Func::GetEventIndicators, out, n) }
+                unsafe { get_real_vector::<M>(Standard::Fmi3, c, Func::GetEventIndicators, out, n) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3GetContinuousStates(c: fmi3Instance, out: *mut fmi3Float64, n: usize) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { get_real_vector_in::<M>(Standard::Fmi3, c, Func::GetContinuousStates, out, n) }
+                unsafe { get_real_vector::<M>(Standard::Fmi3, c, Func::GetContinuousStates, out, n) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(c: fmi3Instance, out: *mut fmi3Float64, n: usize) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { get_real_vector_in::<M>(Standard::Fmi3, c, Func::GetNominalsOfContinuousStates, out, n) }
+                unsafe { get_real_vector::<M>(Standard::Fmi3, c, Func::GetNominalsOfContinuousStates, out, n) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(c: fmi3Instance, n: *mut usize) -> fmi3Status {
@@ -434,13 +434,13 @@ macro_rules! export_fmi3 {
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3EnterStepMode(c: fmi3Instance) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported3::<M>(c, Func::EnterStepMode, "hasEventMode is false: a Co-Simulation instance of this FMU is never in Event Mode, and fmi3ExitInitializationMode enters Step Mode") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::EnterStepMode, "hasEventMode is false: a Co-Simulation instance of this FMU is never in Event Mode, and fmi3ExitInitializationMode enters Step Mode") }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
             pub unsafe extern "C" fn fmi3GetOutputDerivatives(c: fmi3Instance, _vr: *const fmi3ValueReference, _nvr: usize, _orders: *const fmi3Int32, _values: *mut fmi3Float64, _n: usize) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported3::<M>(c, Func::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0") }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
@@ -451,7 +451,7 @@ macro_rules! export_fmi3 {
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3ActivateModelPartition(c: fmi3Instance, _clock: fmi3ValueReference, _t: fmi3Float64) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported3::<M>(c, Func::ActivateModelPartition, "this FMU declares no ScheduledExecution interface") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::ActivateModelPartition, "this FMU declares no ScheduledExecution interface") }
             }
         }
     };

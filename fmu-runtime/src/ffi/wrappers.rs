@@ -147,23 +147,11 @@ fn state_type(standard: Standard) -> &'static str {
     }
 }
 
+/// `standard` names the standard of the function called (its name in messages).
+///
 /// # Safety
 /// `c` as in [`with_instance`]; `categories` is NULL or points to `n` NUL-terminated strings.
 pub unsafe fn set_debug_logging<M: Model>(
-    c: fmi2Component,
-    logging_on: fmi2Boolean,
-    n: usize,
-    categories: *const fmi2String,
-) -> fmi2Status {
-    // SAFETY: the same contract.
-    unsafe { set_debug_logging_in::<M>(Standard::Fmi2, c, logging_on != fmi2False, n, categories) }
-}
-
-/// [`set_debug_logging`] for the functions of `standard`.
-///
-/// # Safety
-/// As [`set_debug_logging`].
-pub unsafe fn set_debug_logging_in<M: Model>(
     standard: Standard,
     c: fmi2Component,
     logging_on: bool,
@@ -212,18 +200,11 @@ pub unsafe fn setup_experiment<M: Model>(
 
 /// Runs an argument-less instance function.
 ///
-/// # Safety
-/// `c` as in [`with_instance`].
-pub unsafe fn simple<M: Model>(c: fmi2Component, f: Func) -> fmi2Status {
-    // SAFETY: the same contract.
-    unsafe { simple_in::<M>(Standard::Fmi2, c, f) }
-}
-
-/// The function above for the functions of `standard`.
+/// `standard` names the standard of the function called (its name in messages).
 ///
 /// # Safety
-/// As above.
-pub unsafe fn simple_in<M: Model>(standard: Standard, c: fmi2Component, f: Func) -> fmi2Status {
+/// `c` as in [`with_instance`].
+pub unsafe fn simple<M: Model>(standard: Standard, c: fmi2Component, f: Func) -> fmi2Status {
     // SAFETY: see the function's contract.
     unsafe {
         with_instance_of::<M>(standard, c, f, |inst| match f {
@@ -410,19 +391,12 @@ pub unsafe fn get_other_status<M: Model, T>(
 /// `fmi2GetFMUstate`: `*FMUstate == NULL` allocates a new state; otherwise `*FMUstate`
 /// must be a state of this FMU, which is overwritten in place.
 ///
+/// `standard` names the standard of the function called (its name in messages).
+///
 /// # Safety
 /// `c` as in [`with_instance`]; `s` is NULL or points to a writable `fmi2FMUstate` that is
 /// NULL or a live state (see [`state_mut`]).
-pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    // SAFETY: the same contract.
-    unsafe { get_fmu_state_in::<M>(Standard::Fmi2, c, s) }
-}
-
-/// The function above for the functions of `standard`.
-///
-/// # Safety
-/// As above.
-pub unsafe fn get_fmu_state_in<M: Model>(standard: Standard, c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn get_fmu_state<M: Model>(standard: Standard, c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
     const F: Func = Func::GetFmuState;
     // SAFETY: see the function's contract.
     unsafe {
@@ -456,18 +430,11 @@ pub unsafe fn get_fmu_state_in<M: Model>(standard: Standard, c: fmi2Component, s
 
 /// `fmi2SetFMUstate`.
 ///
-/// # Safety
-/// `c` as in [`with_instance`]; `s` as in [`state_mut`].
-pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
-    // SAFETY: the same contract.
-    unsafe { set_fmu_state_in::<M>(Standard::Fmi2, c, s) }
-}
-
-/// The function above for the functions of `standard`.
+/// `standard` names the standard of the function called (its name in messages).
 ///
 /// # Safety
-/// As above.
-pub unsafe fn set_fmu_state_in<M: Model>(standard: Standard, c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+/// `c` as in [`with_instance`]; `s` as in [`state_mut`].
+pub unsafe fn set_fmu_state<M: Model>(standard: Standard, c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
     const F: Func = Func::SetFmuState;
     // SAFETY: see the function's contract.
     unsafe {
@@ -486,19 +453,12 @@ pub unsafe fn set_fmu_state_in<M: Model>(standard: Standard, c: fmi2Component, s
 /// `fmi2FreeFMUstate`: frees `*FMUstate` and sets it to NULL; `*FMUstate == NULL` is a
 /// no-op.
 ///
+/// `standard` names the standard of the function called (its name in messages).
+///
 /// # Safety
 /// `c` as in [`with_instance`]; `s` is NULL or points to a writable `fmi2FMUstate` that is
 /// NULL or a live state (see [`state_mut`]), invalid afterwards.
-pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    // SAFETY: the same contract.
-    unsafe { free_fmu_state_in::<M>(Standard::Fmi2, c, s) }
-}
-
-/// The function above for the functions of `standard`.
-///
-/// # Safety
-/// As above.
-pub unsafe fn free_fmu_state_in<M: Model>(standard: Standard, c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn free_fmu_state<M: Model>(standard: Standard, c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
     const F: Func = Func::FreeFmuState;
     // SAFETY: see the function's contract.
     unsafe {
@@ -534,18 +494,11 @@ pub unsafe fn free_fmu_state_in<M: Model>(standard: Standard, c: fmi2Component, 
 
 /// `fmi2SerializedFMUstateSize`.
 ///
-/// # Safety
-/// `c` as in [`with_instance`]; `s` as in [`state_mut`]; `size` NULL or writable.
-pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> fmi2Status {
-    // SAFETY: the same contract.
-    unsafe { serialized_fmu_state_size_in::<M>(Standard::Fmi2, c, s, size) }
-}
-
-/// The function above for the functions of `standard`.
+/// `standard` names the standard of the function called (its name in messages).
 ///
 /// # Safety
-/// As above.
-pub unsafe fn serialized_fmu_state_size_in<M: Model>(
+/// `c` as in [`with_instance`]; `s` as in [`state_mut`]; `size` NULL or writable.
+pub unsafe fn serialized_fmu_state_size<M: Model>(
     standard: Standard,
     c: fmi2Component,
     s: fmi2FMUstate,
@@ -576,24 +529,12 @@ pub unsafe fn serialized_fmu_state_size_in<M: Model>(
 
 /// `fmi2SerializeFMUstate`.
 ///
+/// `standard` names the standard of the function called (its name in messages).
+///
 /// # Safety
 /// `c` as in [`with_instance`]; `s` as in [`state_mut`]; `buffer` NULL or `size` writable
 /// bytes (only the first `min(size, serialized size)` are ever touched).
 pub unsafe fn serialize_fmu_state<M: Model>(
-    c: fmi2Component,
-    s: fmi2FMUstate,
-    buffer: *mut fmi2Byte,
-    size: usize,
-) -> fmi2Status {
-    // SAFETY: the same contract.
-    unsafe { serialize_fmu_state_in::<M>(Standard::Fmi2, c, s, buffer, size) }
-}
-
-/// The function above for the functions of `standard`.
-///
-/// # Safety
-/// As above.
-pub unsafe fn serialize_fmu_state_in<M: Model>(
     standard: Standard,
     c: fmi2Component,
     s: fmi2FMUstate,
@@ -629,24 +570,12 @@ pub unsafe fn serialize_fmu_state_in<M: Model>(
 /// `*FMUstate` must be a state of this FMU, which is overwritten in place (the rule of
 /// `fmi2GetFMUstate`), and only once the bytes have been validated.
 ///
+/// `standard` names the standard of the function called (its name in messages).
+///
 /// # Safety
 /// `c` as in [`with_instance`]; `buffer` NULL or `size` readable bytes (at most the first
 /// serialized-state length of them are read); `s` as in [`get_fmu_state`].
 pub unsafe fn deserialize_fmu_state<M: Model>(
-    c: fmi2Component,
-    buffer: *const fmi2Byte,
-    size: usize,
-    s: *mut fmi2FMUstate,
-) -> fmi2Status {
-    // SAFETY: the same contract.
-    unsafe { deserialize_fmu_state_in::<M>(Standard::Fmi2, c, buffer, size, s) }
-}
-
-/// The function above for the functions of `standard`.
-///
-/// # Safety
-/// As above.
-pub unsafe fn deserialize_fmu_state_in<M: Model>(
     standard: Standard,
     c: fmi2Component,
     buffer: *const fmi2Byte,
@@ -709,18 +638,11 @@ pub unsafe fn deserialize_fmu_state_in<M: Model>(
 
 /// A function for a capability this FMU declares false: logs why and returns fmi2Error.
 ///
-/// # Safety
-/// `c` as in [`with_instance`].
-pub unsafe fn unsupported<M: Model>(c: fmi2Component, f: Func, why: &str) -> fmi2Status {
-    // SAFETY: the same contract.
-    unsafe { unsupported_in::<M>(Standard::Fmi2, c, f, why) }
-}
-
-/// The function above for the functions of `standard`.
+/// `standard` names the standard of the function called (its name in messages).
 ///
 /// # Safety
-/// As above.
-pub unsafe fn unsupported_in<M: Model>(standard: Standard, c: fmi2Component, f: Func, why: &str) -> fmi2Status {
+/// `c` as in [`with_instance`].
+pub unsafe fn unsupported<M: Model>(standard: Standard, c: fmi2Component, f: Func, why: &str) -> fmi2Status {
     // SAFETY: see the function's contract.
     unsafe { with_instance_of::<M>(standard, c, f, |inst| inst.unsupported(f, why)) }
 }
@@ -792,36 +714,22 @@ pub unsafe fn completed_integrator_step<M: Model>(
 
 /// `fmi2SetTime`.
 ///
-/// # Safety
-/// `c` as in [`with_instance`].
-pub unsafe fn set_time<M: Model>(c: fmi2Component, t: fmi2Real) -> fmi2Status {
-    // SAFETY: the same contract.
-    unsafe { set_time_in::<M>(Standard::Fmi2, c, t) }
-}
-
-/// The function above for the functions of `standard`.
+/// `standard` names the standard of the function called (its name in messages).
 ///
 /// # Safety
-/// As above.
-pub unsafe fn set_time_in<M: Model>(standard: Standard, c: fmi2Component, t: fmi2Real) -> fmi2Status {
+/// `c` as in [`with_instance`].
+pub unsafe fn set_time<M: Model>(standard: Standard, c: fmi2Component, t: fmi2Real) -> fmi2Status {
     // SAFETY: see the function's contract.
     unsafe { with_instance_of::<M>(standard, c, Func::SetTime, |inst| inst.set_time(t)) }
 }
 
 /// `fmi2SetContinuousStates`.
 ///
-/// # Safety
-/// `c` as in [`with_instance`]; `x` NULL or `nx` readable values.
-pub unsafe fn set_continuous_states<M: Model>(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
-    // SAFETY: the same contract.
-    unsafe { set_continuous_states_in::<M>(Standard::Fmi2, c, x, nx) }
-}
-
-/// The function above for the functions of `standard`.
+/// `standard` names the standard of the function called (its name in messages).
 ///
 /// # Safety
-/// As above.
-pub unsafe fn set_continuous_states_in<M: Model>(
+/// `c` as in [`with_instance`]; `x` NULL or `nx` readable values.
+pub unsafe fn set_continuous_states<M: Model>(
     standard: Standard,
     c: fmi2Component,
     x: *const fmi2Real,
@@ -843,18 +751,11 @@ pub unsafe fn set_continuous_states_in<M: Model>(
 /// `fmi2GetDerivatives`, `fmi2GetEventIndicators`, `fmi2GetContinuousStates`,
 /// `fmi2GetNominalsOfContinuousStates`: one output array of `n` reals.
 ///
-/// # Safety
-/// `c` as in [`with_instance`]; `out` NULL or `n` writable values.
-pub unsafe fn get_real_vector<M: Model>(c: fmi2Component, f: Func, out: *mut fmi2Real, n: usize) -> fmi2Status {
-    // SAFETY: the same contract.
-    unsafe { get_real_vector_in::<M>(Standard::Fmi2, c, f, out, n) }
-}
-
-/// The function above for the functions of `standard`.
+/// `standard` names the standard of the function called (its name in messages).
 ///
 /// # Safety
-/// As above.
-pub unsafe fn get_real_vector_in<M: Model>(
+/// `c` as in [`with_instance`]; `out` NULL or `n` writable values.
+pub unsafe fn get_real_vector<M: Model>(
     standard: Standard,
     c: fmi2Component,
     f: Func,

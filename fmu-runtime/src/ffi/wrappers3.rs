@@ -10,9 +10,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use super::checks::*;
 use super::handle::*;
 use super::logger::C3Logger;
-use super::types::fmi2Status;
 use super::types3::*;
-use super::wrappers::*;
 use crate::Model;
 use crate::instance::{Func, Instance, Interface, OtherType, Standard, Status};
 use crate::logging::{Logger, NullLogger};
@@ -571,20 +569,4 @@ pub unsafe fn get_number_of3<M: Model>(c: fmi3Instance, f: Func, n: *mut usize) 
             Status::Ok
         })
     }
-}
-
-/// A function of a capability this FMU does not declare, in FMI 3.0: refused with the
-/// capability named.
-///
-/// # Safety
-/// `c` as in [`with_instance_of`].
-pub unsafe fn unsupported3<M: Model>(c: fmi3Instance, f: Func, why: &str) -> fmi3Status {
-    // SAFETY: the caller's contract.
-    unsafe { unsupported_in::<M>(S3, c, f, why) }
-}
-
-/// Status code conversions for the shared wrappers (the codes of both standards agree
-/// from OK to Fatal).
-pub fn status3(s: fmi2Status) -> fmi3Status {
-    s
 }

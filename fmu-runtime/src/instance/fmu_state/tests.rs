@@ -8,7 +8,7 @@ use std::sync::{Arc, Mutex};
 
 use super::*;
 use crate::ffi::{self, fmi2Component, fmi2FMUstate};
-use crate::instance::{Func, Instance, Interface, Mode, Status};
+use crate::instance::{Func, Instance, Interface, Mode, Standard, Status};
 use crate::logging::Logger;
 use crate::vars::{Category, DefaultExperiment, ModelInfo, VarType, Variability, Variable, numbered};
 
@@ -609,45 +609,51 @@ mod c_layer {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
         // SAFETY: every pointer below is a live component, a state it returned, or a local.
         unsafe {
-            assert_eq!(ffi::get_fmu_state::<Toy>(c, &mut s), OK);
+            assert_eq!(ffi::get_fmu_state::<Toy>(Standard::Fmi2, c, &mut s), OK);
             assert!(!s.is_null());
             step(c, 5);
             let at_10 = outputs(c);
             let first = s;
-            assert_eq!(ffi::get_fmu_state::<Toy>(c, &mut s), OK, "a reused FMUstate argument");
+            assert_eq!(ffi::get_fmu_state::<Toy>(Standard::Fmi2, c, &mut s), OK, "a reused FMUstate argument");
             assert_eq!(s, first, "overwritten in place");
             step(c, 5);
-            assert_eq!(ffi::set_fmu_state::<Toy>(c, s), OK);
+            assert_eq!(ffi::set_fmu_state::<Toy>(Standard::Fmi2, c, s), OK);
             assert_eq!(outputs(c), at_10);
 
             let mut size = 0usize;
-            assert_eq!(ffi::serialized_fmu_state_size::<Toy>(c, s, &mut size), OK);
+            assert_eq!(ffi::serialized_fmu_state_size::<Toy>(Standard::Fmi2, c, s, &mut size), OK);
             let mut buf = vec![0u8; size];
-            assert_eq!(ffi::serialize_fmu_state::<Toy>(c, s, buf.as_mut_ptr().cast(), size), OK);
+            assert_eq!(ffi::serialize_fmu_state::<Toy>(Standard::Fmi2, c, s, buf.as_mut_ptr().cast(), size), OK);
             let mut d: fmi2FMUstate = std::ptr::null_mut();
             let (fresh_c, _) = {
                 let (i, log) = fresh::<Toy>();
                 (ffi::component_of(i), log)
             };
-            assert_eq!(ffi::deserialize_fmu_state::<Toy>(fresh_c, buf.as_ptr().cast(), size, &mut d), OK);
+            assert_eq!(
+                ffi::deserialize_fmu_state::<Toy>(Standard::Fmi2, fresh_c, buf.as_ptr().cast(), size, &mut d),
+                OK
+            );
             let before = d;
-            assert_eq!(ffi::deserialize_fmu_state::<Toy>(fresh_c, buf.as_ptr().cast(), size, &mut d), OK);
+            assert_eq!(
+                ffi::deserialize_fmu_state::<Toy>(Standard::Fmi2, fresh_c, buf.as_ptr().cast(), size, &mut d),
+                OK
+            );
             assert_eq!(d, before, "a non-NULL *FMUstate is overwritten in place");
-            assert_eq!(ffi::set_fmu_state::<Toy>(fresh_c, d), OK);
+            assert_eq!(ffi::set_fmu_state::<Toy>(Standard::Fmi2, fresh_c, d), OK);
             assert_eq!(outputs(fresh_c), at_10);
             step(c, 3);
             step(fresh_c, 3);
             assert_eq!(outputs(fresh_c), outputs(c));
 
-            assert_eq!(ffi::free_fmu_state::<Toy>(fresh_c, &mut d), OK);
+            assert_eq!(ffi::free_fmu_state::<Toy>(Standard::Fmi2, fresh_c, &mut d), OK);
             assert!(d.is_null(), "freed and set to NULL");
-            assert_eq!(ffi::free_fmu_state::<Toy>(fresh_c, &mut d), OK, "freeing NULL is a no-op");
+            assert_eq!(ffi::free_fmu_state::<Toy>(Standard::Fmi2, fresh_c, &mut d), OK, "freeing NULL is a no-op");
             ffi::free_instance::<Toy>(fresh_c);
             // States outlive fmi2Reset.
-            assert_eq!(ffi::simple::<Toy>(c, Func::Reset), OK);
-            assert_eq!(ffi::set_fmu_state::<Toy>(c, s), OK);
+            assert_eq!(ffi::simple::<Toy>(Standard::Fmi2, c, Func::Reset), OK);
+            assert_eq!(ffi::set_fmu_state::<Toy>(Standard::Fmi2, c, s), OK);
             assert_eq!(outputs(c), at_10);
-            assert_eq!(ffi::free_fmu_state::<Toy>(c, &mut s), OK);
+            assert_eq!(ffi::free_fmu_state::<Toy>(Standard::Fmi2, c, &mut s), OK);
             assert!(s.is_null());
             ffi::free_instance::<Toy>(c);
         }
@@ -667,75 +673,87 @@ mod c_layer {
         // returned, or deliberately misaligned (refused before any read).
         unsafe {
             let mut good: fmi2FMUstate = std::ptr::null_mut();
-            assert_eq!(ffi::get_fmu_state::<Toy>(c, &mut good), OK);
+            assert_eq!(ffi::get_fmu_state::<Toy>(Standard::Fmi2, c, &mut good), OK);
             expect(
-                ffi::get_fmu_state::<Toy>(c, std::ptr::null_mut()),
+                ffi::get_fmu_state::<Toy>(Standard::Fmi2, c, std::ptr::null_mut()),
                 "fmi2GetFMUstate: argument FMUstate (an fmi2FMUstate*) is NULL",
             );
-            expect(ffi::set_fmu_state::<Toy>(c, std::ptr::null_mut()), "fmi2SetFMUstate: argument FMUstate is NULL");
             expect(
-                ffi::free_fmu_state::<Toy>(c, std::ptr::null_mut()),
+                ffi::set_fmu_state::<Toy>(Standard::Fmi2, c, std::ptr::null_mut()),
+                "fmi2SetFMUstate: argument FMUstate is NULL",
+            );
+            expect(
+                ffi::free_fmu_state::<Toy>(Standard::Fmi2, c, std::ptr::null_mut()),
                 "fmi2FreeFMUstate: argument FMUstate (an fmi2FMUstate*) is NULL",
             );
-            expect(ffi::set_fmu_state::<Toy>(c, c), "is an fmi2Component, not an fmi2FMUstate");
+            expect(ffi::set_fmu_state::<Toy>(Standard::Fmi2, c, c), "is an fmi2Component, not an fmi2FMUstate");
             let mut zeros = [0u64; 16];
             let foreign: fmi2FMUstate = zeros.as_mut_ptr().cast();
             expect(
-                ffi::set_fmu_state::<Toy>(c, foreign),
+                ffi::set_fmu_state::<Toy>(Standard::Fmi2, c, foreign),
                 "is not an FMU state of this FMU (magic 0x0000000000000000, expected 0x4f53435354415445)",
             );
             let mut reuse = foreign;
-            expect(ffi::get_fmu_state::<Toy>(c, &mut reuse), "fmi2GetFMUstate: argument *FMUstate");
+            expect(ffi::get_fmu_state::<Toy>(Standard::Fmi2, c, &mut reuse), "fmi2GetFMUstate: argument *FMUstate");
             assert_eq!(reuse, foreign, "a refused reuse leaves the argument alone");
             let misaligned: fmi2FMUstate = zeros.as_mut_ptr().cast::<u8>().add(1).cast();
-            expect(ffi::set_fmu_state::<Toy>(c, misaligned), "is not aligned like an FMU state");
+            expect(ffi::set_fmu_state::<Toy>(Standard::Fmi2, c, misaligned), "is not aligned like an FMU state");
 
             let mut theirs: fmi2FMUstate = std::ptr::null_mut();
-            assert_eq!(ffi::get_fmu_state::<OtherBuild>(other_c, &mut theirs), OK);
-            expect(ffi::set_fmu_state::<Toy>(c, theirs), "is a state of another FMU (GUID {");
-            expect(ffi::free_fmu_state::<Toy>(c, &mut theirs), "is a state of another FMU");
+            assert_eq!(ffi::get_fmu_state::<OtherBuild>(Standard::Fmi2, other_c, &mut theirs), OK);
+            expect(ffi::set_fmu_state::<Toy>(Standard::Fmi2, c, theirs), "is a state of another FMU (GUID {");
+            expect(ffi::free_fmu_state::<Toy>(Standard::Fmi2, c, &mut theirs), "is a state of another FMU");
             assert!(!theirs.is_null(), "not freed by the wrong FMU");
-            assert_eq!(ffi::free_fmu_state::<OtherBuild>(other_c, &mut theirs), OK);
+            assert_eq!(ffi::free_fmu_state::<OtherBuild>(Standard::Fmi2, other_c, &mut theirs), OK);
 
             let mut in_error: fmi2FMUstate = std::ptr::null_mut();
-            assert_eq!(ffi::get_fmu_state::<Toy>(c, &mut in_error), OK, "allowed in Error");
-            assert_eq!(ffi::set_fmu_state::<Toy>(c, good), OK);
-            expect(ffi::serialized_fmu_state_size::<Toy>(c, in_error, &mut 0), "saved in the Error state");
-            assert_eq!(ffi::free_fmu_state::<Toy>(c, &mut in_error), OK);
+            assert_eq!(ffi::get_fmu_state::<Toy>(Standard::Fmi2, c, &mut in_error), OK, "allowed in Error");
+            assert_eq!(ffi::set_fmu_state::<Toy>(Standard::Fmi2, c, good), OK);
+            expect(
+                ffi::serialized_fmu_state_size::<Toy>(Standard::Fmi2, c, in_error, &mut 0),
+                "saved in the Error state",
+            );
+            assert_eq!(ffi::free_fmu_state::<Toy>(Standard::Fmi2, c, &mut in_error), OK);
             let s = good;
-            assert_eq!(ffi::set_fmu_state::<Toy>(c, s), OK);
+            assert_eq!(ffi::set_fmu_state::<Toy>(Standard::Fmi2, c, s), OK);
             let mut size = 0usize;
             expect(
-                ffi::serialized_fmu_state_size::<Toy>(c, s, std::ptr::null_mut()),
+                ffi::serialized_fmu_state_size::<Toy>(Standard::Fmi2, c, s, std::ptr::null_mut()),
                 "fmi2SerializedFMUstateSize: argument size is NULL",
             );
-            assert_eq!(ffi::set_fmu_state::<Toy>(c, s), OK);
-            assert_eq!(ffi::serialized_fmu_state_size::<Toy>(c, s, &mut size), OK);
+            assert_eq!(ffi::set_fmu_state::<Toy>(Standard::Fmi2, c, s), OK);
+            assert_eq!(ffi::serialized_fmu_state_size::<Toy>(Standard::Fmi2, c, s, &mut size), OK);
             expect(
-                ffi::serialize_fmu_state::<Toy>(c, s, std::ptr::null_mut(), size),
+                ffi::serialize_fmu_state::<Toy>(Standard::Fmi2, c, s, std::ptr::null_mut(), size),
                 &format!("fmi2SerializeFMUstate: argument serializedState is NULL although its length is {size}"),
             );
             let mut buf = vec![0u8; size];
-            expect(ffi::serialize_fmu_state::<Toy>(c, s, buf.as_mut_ptr().cast(), size - 1), "is too small");
-            assert_eq!(ffi::set_fmu_state::<Toy>(c, s), OK);
-            assert_eq!(ffi::serialize_fmu_state::<Toy>(c, s, buf.as_mut_ptr().cast(), size), OK);
+            expect(
+                ffi::serialize_fmu_state::<Toy>(Standard::Fmi2, c, s, buf.as_mut_ptr().cast(), size - 1),
+                "is too small",
+            );
+            assert_eq!(ffi::set_fmu_state::<Toy>(Standard::Fmi2, c, s), OK);
+            assert_eq!(ffi::serialize_fmu_state::<Toy>(Standard::Fmi2, c, s, buf.as_mut_ptr().cast(), size), OK);
             let mut d: fmi2FMUstate = std::ptr::null_mut();
             expect(
-                ffi::deserialize_fmu_state::<Toy>(c, std::ptr::null(), size, &mut d),
+                ffi::deserialize_fmu_state::<Toy>(Standard::Fmi2, c, std::ptr::null(), size, &mut d),
                 &format!("fmi2DeSerializeFMUstate: argument serializedState is NULL although its length is {size}"),
             );
             expect(
-                ffi::deserialize_fmu_state::<Toy>(c, buf.as_ptr().cast(), size, std::ptr::null_mut()),
+                ffi::deserialize_fmu_state::<Toy>(Standard::Fmi2, c, buf.as_ptr().cast(), size, std::ptr::null_mut()),
                 "argument FMUstate (an fmi2FMUstate*) is NULL",
             );
             buf[size / 2] ^= 1;
-            expect(ffi::deserialize_fmu_state::<Toy>(c, buf.as_ptr().cast(), size, &mut d), "checksum mismatch");
+            expect(
+                ffi::deserialize_fmu_state::<Toy>(Standard::Fmi2, c, buf.as_ptr().cast(), size, &mut d),
+                "checksum mismatch",
+            );
             assert!(d.is_null(), "nothing allocated for refused bytes");
 
             // A poisoned instance can still release its states.
             ffi::instance_of::<Toy>(c).poison(Func::DoStep, "test");
-            assert_eq!(ffi::set_fmu_state::<Toy>(c, good), ERROR);
-            assert_eq!(ffi::free_fmu_state::<Toy>(c, &mut good), OK);
+            assert_eq!(ffi::set_fmu_state::<Toy>(Standard::Fmi2, c, good), ERROR);
+            assert_eq!(ffi::free_fmu_state::<Toy>(Standard::Fmi2, c, &mut good), OK);
             assert!(good.is_null());
             ffi::free_instance::<Toy>(c);
             ffi::free_instance::<OtherBuild>(other_c);
@@ -773,7 +791,7 @@ mod c_layer {
             );
             let cats = [c"logEvents".as_ptr()];
             expect(
-                ffi::set_debug_logging::<Toy>(c, 1, isize::MAX as usize / 8 + 1, cats.as_ptr()),
+                ffi::set_debug_logging::<Toy>(Standard::Fmi2, c, true, isize::MAX as usize / 8 + 1, cats.as_ptr()),
                 "argument categories has length 1152921504606846976, but 1152921504606846976 elements of fmi2String (8 bytes each)",
             );
             let mut misaligned = [0.0f64; 2];
@@ -782,30 +800,30 @@ mod c_layer {
             assert_eq!(misaligned, [0.0; 2], "nothing written");
 
             let mut s: fmi2FMUstate = std::ptr::null_mut();
-            assert_eq!(ffi::simple::<Toy>(c, Func::Reset), OK);
-            assert_eq!(ffi::get_fmu_state::<Toy>(c, &mut s), OK);
+            assert_eq!(ffi::simple::<Toy>(Standard::Fmi2, c, Func::Reset), OK);
+            assert_eq!(ffi::get_fmu_state::<Toy>(Standard::Fmi2, c, &mut s), OK);
             let mut size = 0usize;
-            assert_eq!(ffi::serialized_fmu_state_size::<Toy>(c, s, &mut size), OK);
+            assert_eq!(ffi::serialized_fmu_state_size::<Toy>(Standard::Fmi2, c, s, &mut size), OK);
             let mut buf = vec![0u8; size];
             // A declared size far beyond the buffer: only the state's bytes are sliced.
-            assert_eq!(ffi::serialize_fmu_state::<Toy>(c, s, buf.as_mut_ptr().cast(), huge), OK);
+            assert_eq!(ffi::serialize_fmu_state::<Toy>(Standard::Fmi2, c, s, buf.as_mut_ptr().cast(), huge), OK);
             let mut exact = vec![0u8; size];
-            assert_eq!(ffi::serialize_fmu_state::<Toy>(c, s, exact.as_mut_ptr().cast(), size), OK);
+            assert_eq!(ffi::serialize_fmu_state::<Toy>(Standard::Fmi2, c, s, exact.as_mut_ptr().cast(), size), OK);
             assert_eq!(buf, exact);
             expect(
-                ffi::serialize_fmu_state::<Toy>(c, s, buf.as_mut_ptr().cast(), usize::MAX),
+                ffi::serialize_fmu_state::<Toy>(Standard::Fmi2, c, s, buf.as_mut_ptr().cast(), usize::MAX),
                 "argument serializedState has length 18446744073709551615, but 18446744073709551615 elements of fmi2Byte (1 byte each)",
             );
             assert_eq!(buf, exact, "nothing written");
             let mut d: fmi2FMUstate = std::ptr::null_mut();
             expect(
-                ffi::deserialize_fmu_state::<Toy>(c, buf.as_ptr().cast(), huge, &mut d),
+                ffi::deserialize_fmu_state::<Toy>(Standard::Fmi2, c, buf.as_ptr().cast(), huge, &mut d),
                 &format!(
                     "fmi2DeSerializeFMUstate: argument serializedState (size = {huge}) refused: too long: {huge} bytes, but a serialized state of Osc"
                 ),
             );
             expect(
-                ffi::deserialize_fmu_state::<Toy>(c, buf.as_ptr().cast(), huge + 1, &mut d),
+                ffi::deserialize_fmu_state::<Toy>(Standard::Fmi2, c, buf.as_ptr().cast(), huge + 1, &mut d),
                 "elements of fmi2Byte (1 byte each) would span more than isize::MAX",
             );
             assert!(d.is_null(), "nothing allocated for refused sizes");
@@ -815,13 +833,13 @@ mod c_layer {
             let bytes = serialized(&mut other, &theirs);
             assert!(bytes.len() > size);
             expect(
-                ffi::deserialize_fmu_state::<Toy>(c, bytes.as_ptr().cast(), bytes.len(), &mut d),
+                ffi::deserialize_fmu_state::<Toy>(Standard::Fmi2, c, bytes.as_ptr().cast(), bytes.len(), &mut d),
                 &format!("they hold a state of OtherModel with GUID {}", other.guid()),
             );
-            assert_eq!(ffi::simple::<Toy>(c, Func::Reset), OK);
-            assert_eq!(ffi::deserialize_fmu_state::<Toy>(c, buf.as_ptr().cast(), size, &mut d), OK);
-            assert_eq!(ffi::free_fmu_state::<Toy>(c, &mut d), OK);
-            assert_eq!(ffi::free_fmu_state::<Toy>(c, &mut s), OK);
+            assert_eq!(ffi::simple::<Toy>(Standard::Fmi2, c, Func::Reset), OK);
+            assert_eq!(ffi::deserialize_fmu_state::<Toy>(Standard::Fmi2, c, buf.as_ptr().cast(), size, &mut d), OK);
+            assert_eq!(ffi::free_fmu_state::<Toy>(Standard::Fmi2, c, &mut d), OK);
+            assert_eq!(ffi::free_fmu_state::<Toy>(Standard::Fmi2, c, &mut s), OK);
             ffi::free_instance::<Toy>(c);
         }
     }
@@ -832,7 +850,7 @@ mod c_layer {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
         // SAFETY: a live component and a local.
         unsafe {
-            assert_eq!(ffi::get_fmu_state::<NoState>(c, &mut s), ERROR);
+            assert_eq!(ffi::get_fmu_state::<NoState>(Standard::Fmi2, c, &mut s), ERROR);
             assert!(s.is_null());
             assert!(last_error(&log).contains("canGetAndSetFMUstate is false"));
             ffi::free_instance::<NoState>(c);
