@@ -56,9 +56,22 @@ pub fn fmu_path(model_identifier: &str) -> PathBuf {
     fmu_dir().join(format!("{model_identifier}.fmu"))
 }
 
+/// The path where packaging writes the FMI 3.0 edition, `fmi3/<model_identifier>.fmu`.
+pub fn fmu3_path(model_identifier: &str) -> PathBuf {
+    fmu_dir().join("fmi3").join(format!("{model_identifier}.fmu"))
+}
+
 /// The packaged FMU, or a panic that says how to make it.
 pub fn require_fmu(model_identifier: &str) -> PathBuf {
-    let path = fmu_path(model_identifier);
+    require(fmu_path(model_identifier))
+}
+
+/// The packaged FMI 3.0 edition, or a panic that says how to make it.
+pub fn require_fmu3(model_identifier: &str) -> PathBuf {
+    require(fmu3_path(model_identifier))
+}
+
+fn require(path: PathBuf) -> PathBuf {
     assert!(
         path.is_file(),
         "\n\n{} not found.\nThe integration tests load the packaged FMU; build it first with\n\n    cargo run --release -p packaging\n\n(CI packages before it tests; with CARGO_TARGET_DIR set, packaging and the tests must see the same value.)\n",

@@ -50,15 +50,24 @@ pub fn status_name(s: u32) -> &'static str {
     }
 }
 
-/// The `binaries/` folder and library extension of this platform (FMI 2.0 names).
-fn platform() -> (&'static str, &'static str) {
-    match (std::env::consts::OS, std::env::consts::ARCH) {
-        ("macos", _) => ("darwin64", "dylib"),
-        ("windows", "x86") => ("win32", "dll"),
-        ("windows", _) => ("win64", "dll"),
-        // `linux64` is x86_64 only; the archives carry the arm64 library in `aarch64-linux`.
-        ("linux", "aarch64") => ("aarch64-linux", "so"),
-        _ => ("linux64", "so"),
+/// The `binaries/` folder of this platform in an archive of the given standard, and the
+/// library extension: the one platform rule of the loaders ([`RawFmu`] and
+/// [`Fmu3`](crate::raw3::Fmu3)).
+pub(crate) fn platform(standard: fmu_runtime::instance::Standard) -> (&'static str, &'static str) {
+    use fmu_runtime::instance::Standard::{Fmi2, Fmi3};
+    match (standard, std::env::consts::OS, std::env::consts::ARCH) {
+        (Fmi2, "macos", _) => ("darwin64", "dylib"),
+        (Fmi3, "macos", "aarch64") => ("aarch64-darwin", "dylib"),
+        (Fmi3, "macos", _) => ("x86_64-darwin", "dylib"),
+        (Fmi2, "windows", "x86") => ("win32", "dll"),
+        (Fmi3, "windows", "x86") => ("x86-windows", "dll"),
+        (Fmi2, "windows", _) => ("win64", "dll"),
+        (Fmi3, "windows", _) => ("x86_64-windows", "dll"),
+        // `linux64` is x86_64 only; the archives carry the arm64 library in `aarch64-linux`
+        // (the folder's name in both standards).
+        (_, "linux", "aarch64") => ("aarch64-linux", "so"),
+        (Fmi2, _, _) => ("linux64", "so"),
+        (Fmi3, _, _) => ("x86_64-linux", "so"),
     }
 }
 
@@ -117,7 +126,7 @@ impl RawFmu {
         }
         let md = ModelDescription::read(dir);
         let model_identifier = md.model_identifier.clone();
-        let (plat, ext) = platform();
+        let (plat, ext) = platform(fmu_runtime::instance::Standard::Fmi2);
         let library_path = dir.join("binaries").join(plat).join(format!("{model_identifier}.{ext}"));
         // SAFETY: loading the FMU's own library runs no initialisation code of ours; it is
         // the library under test.

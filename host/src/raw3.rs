@@ -419,16 +419,6 @@ pub fn record_problem3(r: &LogRecord3) -> Option<String> {
 
 // ---- the library ----------------------------------------------------------------------------
 
-/// The `binaries/` folder and library extension of this platform in the FMI 2.0 archive.
-fn platform2() -> (&'static str, &'static str) {
-    match (std::env::consts::OS, std::env::consts::ARCH) {
-        ("macos", _) => ("darwin64", "dylib"),
-        ("windows", "x86") => ("win32", "dll"),
-        ("windows", _) => ("win64", "dll"),
-        _ => ("linux64", "so"),
-    }
-}
-
 /// A packaged FMU's library with its FMI 3.0 functions resolved, and what a master of FMI
 /// 3.0 knows about the model.
 pub struct Fmu3 {
@@ -463,8 +453,10 @@ pub struct Fmu3 {
 }
 
 impl Fmu3 {
-    /// The model `M`'s packaged library: unzips `fmu` (the FMI 2.0 archive) and opens its
-    /// library.
+    /// The model `M`'s FMI 3.0 archive `fmu`, as a user opens it: unzipped, its library taken
+    /// from `binaries/<FMI 3.0 platform>/`, its `instantiationToken` read from its model
+    /// description (an error unless it is the linked model's: the archive must be of the
+    /// build under test).
     pub fn load<M: fmu_runtime::Model>(fmu: &Path) -> Result<Fmu3, String> {
         let file = std::fs::File::open(fmu).map_err(|e| {
             format!("{}: {e} (package the FMUs first: cargo run --release -p packaging)", fmu.display())
@@ -475,10 +467,33 @@ impl Fmu3 {
             .tempdir()
             .map_err(|e| format!("temporary directory for {}: {e}", fmu.display()))?;
         zip.extract(unzipped.path()).map_err(|e| format!("unzip {}: {e}", fmu.display()))?;
-        let (plat, ext) = platform2();
         let dir = unzipped.path().to_path_buf();
+        let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
+            .map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))?;
+        let doc =
+            roxmltree::Document::parse(&xml).map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))?;
+        let root = doc.root_element();
+        if root.attribute("fmiVersion").is_none_or(|v| !v.starts_with("3.")) {
+            return Err(format!(
+                "{}: not an FMI 3.0 archive (fmiVersion {:?})",
+                fmu.display(),
+                root.attribute("fmiVersion")
+            ));
+        }
+        let token = root
+            .attribute("instantiationToken")
+            .ok_or_else(|| format!("{}: modelDescription.xml has no instantiationToken", fmu.display()))?;
+        let (plat, ext) = crate::raw::platform(fmu_runtime::instance::Standard::Fmi3);
         let library = dir.join("binaries").join(plat).join(format!("{}.{ext}", M::INFO.model_identifier));
         let mut fmu3 = Self::open::<M>(&library, &dir.join("resources"))?;
+        if token != fmu3.token {
+            return Err(format!(
+                "{}: instantiationToken {token} is not that of the linked {} ({}): package this build",
+                fmu.display(),
+                M::INFO.model_identifier,
+                fmu3.token
+            ));
+        }
         fmu3._unzipped = Some(unzipped);
         Ok(fmu3)
     }
@@ -514,14 +529,15 @@ impl Fmu3 {
         })
     }
 
-    /// The packaged plant (`target/fmu/AuvCmgPlant.fmu`); panics with the reason.
+    /// The packaged plant (`target/fmu/fmi3/AuvCmgPlant.fmu`); panics with the reason.
     pub fn plant() -> Fmu3 {
-        Self::load::<auv_cmg_plant::Plant>(&crate::paths::plant_fmu()).unwrap_or_else(|e| panic!("{e}"))
+        Self::load::<auv_cmg_plant::Plant>(&crate::paths::require_fmu3(crate::paths::PLANT_ID))
+            .unwrap_or_else(|e| panic!("{e}"))
     }
 
     /// The packaged controller; panics with the reason.
     pub fn controller() -> Fmu3 {
-        Self::load::<ftceso_smc_controller::Controller>(&crate::paths::controller_fmu())
+        Self::load::<ftceso_smc_controller::Controller>(&crate::paths::require_fmu3(crate::paths::CONTROLLER_ID))
             .unwrap_or_else(|e| panic!("{e}"))
     }
 

@@ -79,9 +79,7 @@ impl Fmu3 {
     /// The FMI 3.0 edition of `model_identifier` in `target/fmu/fmi3/` (panics with how to
     /// make it when it is missing).
     pub fn packaged(model_identifier: &str) -> Fmu3 {
-        let path = crate::paths::fmu_dir().join("fmi3").join(format!("{model_identifier}.fmu"));
-        assert!(path.is_file(), "{} not found: package first (cargo run --release -p packaging)", path.display());
-        Fmu3::from_path(&path).unwrap_or_else(|e| panic!("{e}"))
+        Fmu3::from_path(&crate::paths::require_fmu3(model_identifier)).unwrap_or_else(|e| panic!("{e}"))
     }
 
     /// Imports an FMI 3.0 archive through the `fmi` crate (module doc).

@@ -21,7 +21,6 @@
 mod master;
 
 use std::io::Read;
-use std::path::PathBuf;
 
 use fmi::fmi3::import::Fmi3Import;
 use fmu_host::closed_loop::{self, LoopSpec, Side};
@@ -38,14 +37,8 @@ fn case(name: &str) -> Case {
     master::parse_case(&text).unwrap()
 }
 
-fn fmu3_path(id: &str) -> PathBuf {
-    let path = paths::fmu_dir().join("fmi3").join(format!("{id}.fmu"));
-    assert!(path.is_file(), "{} not found: package first (cargo run --release -p packaging)", path.display());
-    path
-}
-
 fn editions3() -> (Edition, Edition) {
-    let load = |id: &str| Edition::Fmi3(Fmu3::from_path(&fmu3_path(id)).unwrap_or_else(|e| panic!("{e}")));
+    let load = |id: &str| Edition::Fmi3(Fmu3::from_path(&paths::require_fmu3(id)).unwrap_or_else(|e| panic!("{e}")));
     (load(paths::PLANT_ID), load(paths::CONTROLLER_ID))
 }
 
@@ -156,7 +149,7 @@ fn description_in(path: &std::path::Path) -> String {
 #[test]
 fn fmi_0_8_refuses_the_packaged_fmi3_descriptions_and_sim3_drops_exactly_three_attributes() {
     for id in [paths::PLANT_ID, paths::CONTROLLER_ID] {
-        let path = fmu3_path(id);
+        let path = paths::require_fmu3(id);
         let err = fmi::import::from_path::<Fmi3Import>(&path).err().map(|e| format!("{e:?}"));
         assert!(
             err.as_deref().is_some_and(|e| e.contains(r#"UnknownField { name: "FmiFloat64", field: "unit" }"#)),

@@ -3875,3 +3875,24 @@ fn fmi3_doc_table_is_generated_from_the_test_table() {
         path.display()
     );
 }
+
+/// Pins that this table's harness opens the FMI 3.0 archives as a user does (it once opened
+/// the FMI 2.0 archive and took its library from `binaries/linux64/`): the library comes
+/// from an FMI 3.0 platform folder, and the FMI 2.0 archive is refused for what it is.
+#[test]
+fn fmu3_load_opens_the_fmi3_archive_not_the_fmi2_one() {
+    const FMI3_PLATFORMS: [&str; 6] =
+        ["x86_64-linux", "aarch64-linux", "x86_64-windows", "x86-windows", "x86_64-darwin", "aarch64-darwin"];
+    for fmu in [Fmu3::plant(), Fmu3::controller()] {
+        let folder = fmu.library_path.parent().and_then(|p| p.file_name()).and_then(|n| n.to_str());
+        assert!(
+            folder.is_some_and(|f| FMI3_PLATFORMS.contains(&f)),
+            "{}: library {} is not in an FMI 3.0 platform folder",
+            fmu.model_identifier,
+            fmu.library_path.display()
+        );
+    }
+    let fmi2 = fmu_host::paths::plant_fmu();
+    let refused = Fmu3::load::<auv_cmg_plant::Plant>(&fmi2).err().unwrap_or_default();
+    assert!(refused.contains("not an FMI 3.0 archive"), "the FMI 2.0 archive was not refused as such: {refused:?}");
+}

@@ -427,7 +427,7 @@ impl Fmu3 {
 
 /// Unzips `<target>/fmu/fmi3/<model_identifier>.fmu` and reads its model description.
 fn unzip_fmi3(model_identifier: &str) -> Fmu3 {
-    let path = paths::fmu_dir().join("fmi3").join(format!("{model_identifier}.fmu"));
+    let path = paths::fmu3_path(model_identifier);
     let file = std::fs::File::open(&path).unwrap_or_else(|e| {
         panic!("{}: {e}; `cargo run --release -p packaging` writes the FMI 3.0 archives there", path.display())
     });

@@ -87,7 +87,7 @@ fn main_inner() -> Result<(), String> {
     let steps = fmu_host::sim::steps(stop.unwrap_or(case.stop_time), h)?;
     let columns = columns.unwrap_or_else(master::default_columns);
     let packaged = |id: &str| {
-        if fmi3 { paths::fmu_dir().join("fmi3").join(format!("{id}.fmu")) } else { paths::require_fmu(id) }
+        if fmi3 { paths::fmu3_path(id) } else { paths::require_fmu(id) }
     };
     let load = |p: Option<PathBuf>, id: &str| -> Result<master::Edition, String> {
         let loaded = master::Edition::load(&p.unwrap_or_else(|| packaged(id)))?;
