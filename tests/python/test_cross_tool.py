@@ -252,9 +252,22 @@ def test_masters_json_names_the_installed_versions():
         assert doc["versions"][key] == importlib.metadata.version(dist), \
             f"{dist} {importlib.metadata.version(dist)} is installed, the references name {doc['versions'][key]}: " \
             f"{REBASELINE}"
-    req = (ROOT / "requirements.txt").read_text()
+    req = requirements_text(ROOT / "requirements.txt")
     for dist in ("fmpy", "libcosimpy", "fmu-manipulation-toolbox"):
-        assert f"{dist}=={doc['versions'][dist]}".lower() in req.lower(), f"{dist} pinned in requirements.txt"
+        assert f"{dist}=={doc['versions'][dist]}".lower() in req.lower(), \
+            f"{dist} pinned in requirements.txt or a file it includes"
+
+
+def requirements_text(path):
+    """A requirements file with the files it includes (`-r other.txt`, relative to it), as
+    pip reads it: fmpy is pinned in requirements-run.txt, which requirements.txt includes."""
+    lines = []
+    for line in path.read_text().splitlines():
+        if line.startswith("-r "):
+            lines.append(requirements_text(path.parent / line[3:].strip()))
+        else:
+            lines.append(line)
+    return "\n".join(lines)
 
 
 @pytest.mark.parametrize("model", MODELS)
