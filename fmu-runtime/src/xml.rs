@@ -325,6 +325,27 @@ pub(crate) fn end(out: &mut String, indent: usize, name: &str) {
 }
 
 /// An Integer value (the table stores it as an exact `f64`).
+/// The attributes of `v`'s type, the same in both standards (FMI 2.0 writes them on the
+/// type element inside `ScalarVariable`, FMI 3.0 on the variable's element), in the
+/// schemas' order: `start` and `derivative` as each standard writes them.
+pub(crate) fn type_attrs<'a>(tag: Tag<'a>, v: &Variable, start: Option<String>, derivative: Option<String>) -> Tag<'a> {
+    match v.ty {
+        VarType::Real => tag
+            .attr_opt("unit", v.unit.map(str::to_owned))
+            .attr_opt("displayUnit", v.unit.and(v.display_unit).map(str::to_owned))
+            .attr_opt("min", v.min.map(format_real))
+            .attr_opt("max", v.max.map(format_real))
+            .attr_opt("nominal", v.nominal.map(format_real))
+            .attr_opt("start", start)
+            .attr_opt("derivative", derivative),
+        VarType::Integer => tag
+            .attr_opt("min", v.min.map(format_integer))
+            .attr_opt("max", v.max.map(format_integer))
+            .attr_opt("start", start),
+        VarType::Boolean => tag.attr_opt("start", start),
+    }
+}
+
 pub(crate) fn format_integer(x: f64) -> String {
     format!("{}", x as i64)
 }
@@ -505,29 +526,11 @@ fn render(info: &ModelInfo, vars: &[Variable], units: &[UnitDef], guid: &str) ->
             .attr("variability", v.variability.as_str())
             .attr_opt("initial", v.initial.map(|i| i.as_str().to_owned()))
             .children();
-        let start = writes_start(v).then_some(v.start);
-        let tag = Tag::open(&mut out, 3, v.ty.element());
-        match v.ty {
-            VarType::Real => tag
-                .attr_opt("unit", v.unit.map(str::to_owned))
-                .attr_opt("displayUnit", v.unit.and(v.display_unit).map(str::to_owned))
-                .attr_opt("min", v.min.map(format_real))
-                .attr_opt("max", v.max.map(format_real))
-                .attr_opt("nominal", v.nominal.map(format_real))
-                .attr_opt("start", start.map(format_real))
-                .attr_opt(
-                    "derivative",
-                    v.derivative_of.and_then(|s| vars.iter().position(|w| w.name == s)).map(|i| (i + 1).to_string()),
-                ),
-            VarType::Integer => tag
-                .attr_opt("min", v.min.map(format_integer))
-                .attr_opt("max", v.max.map(format_integer))
-                .attr_opt("start", start.map(format_integer)),
-            VarType::Boolean => {
-                tag.attr_opt("start", start.map(|s| if s != 0.0 { "true" } else { "false" }.to_owned()))
-            }
-        }
-        .close();
+        let start = writes_start(v).then(|| format_value(v.ty, v.start));
+        // FMI 2.0 names the state by its 1-based index in ModelVariables.
+        let derivative =
+            v.derivative_of.and_then(|s| vars.iter().position(|w| w.name == s)).map(|i| (i + 1).to_string());
+        type_attrs(Tag::open(&mut out, 3, v.ty.element()), v, start, derivative).close();
         end(&mut out, 2, "ScalarVariable");
     }
     end(&mut out, 1, "ModelVariables");

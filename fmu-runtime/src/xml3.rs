@@ -37,9 +37,9 @@ use crate::vars::{
     variables3,
 };
 use crate::xml::{
-    GUID_PLACEHOLDER, Tag, effective_initial, end, format_real, format_value, header_attrs,
-    initial_unknown_dependencies, output_dependencies, token_of, write_default_experiment, write_log_categories,
-    write_unit_definitions, write_unknown_as, writes_start,
+    GUID_PLACEHOLDER, Tag, effective_initial, end, format_value, header_attrs, initial_unknown_dependencies,
+    output_dependencies, token_of, type_attrs, write_default_experiment, write_log_categories, write_unit_definitions,
+    write_unknown_as, writes_start,
 };
 
 /// The name of the independent variable of every FMI 3.0 edition.
@@ -214,34 +214,17 @@ fn write_variable3(out: &mut String, vars: &[Variable], vars3: &[Variable3], own
         VarType::Integer => "Int32",
         VarType::Boolean => "Boolean",
     };
-    let mut tag = Tag::open(out, 2, element)
+    let tag = Tag::open(out, 2, element)
         .attr("name", &v.name)
         .attr("valueReference", &v.vr.to_string())
         .attr_nonempty("description", &description3(vars, v))
         .attr("causality", first.causality.as_str())
         .attr("variability", first.variability.as_str())
         .attr_opt("initial", first.initial.map(|i| i.as_str().to_owned()));
-    tag = match first.ty {
-        VarType::Real => tag
-            .attr_opt("unit", first.unit.map(str::to_owned))
-            .attr_opt("displayUnit", first.unit.and(first.display_unit).map(str::to_owned))
-            .attr_opt("min", first.min.map(format_real))
-            .attr_opt("max", first.max.map(format_real))
-            .attr_opt("nominal", first.nominal.map(format_real))
-            .attr_opt("start", start)
-            .attr_opt(
-                "derivative",
-                first
-                    .derivative_of
-                    .and_then(|s| vars.iter().position(|w| w.name == s))
-                    .map(|i| vars3[owner[i]].vr.to_string()),
-            ),
-        VarType::Integer => tag
-            .attr_opt("min", first.min.map(|x| format_value(first.ty, x)))
-            .attr_opt("max", first.max.map(|x| format_value(first.ty, x)))
-            .attr_opt("start", start),
-        VarType::Boolean => tag.attr_opt("start", start),
-    };
+    // FMI 3.0 names the state by its value reference (that of its array).
+    let derivative =
+        first.derivative_of.and_then(|s| vars.iter().position(|w| w.name == s)).map(|i| vars3[owner[i]].vr.to_string());
+    let tag = type_attrs(tag, first, start, derivative);
     if v.is_array {
         tag.children();
         Tag::open(out, 3, "Dimension").attr("start", &v.len.to_string()).close();

@@ -276,7 +276,7 @@ macro_rules! export_fmi2 {
             ) -> fmi2Status {
                 // SAFETY: the host's pointer, checked inside.
                 unsafe {
-                    unsupported::<M>(Standard::Fmi2, c, Func::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0")
+                    unsupported::<M>(Standard::Fmi2, c, Func::GetOutputDerivatives, "maxOutputDerivativeOrder is 0")
                 }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
@@ -362,12 +362,12 @@ macro_rules! export_fmi2 {
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
                 c: fmi2Component,
-                no_set_prior: fmi2Boolean,
+                _no_set_prior: fmi2Boolean,
                 enter_event: *mut fmi2Boolean,
                 terminate: *mut fmi2Boolean,
             ) -> fmi2Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { completed_integrator_step::<M>(c, no_set_prior, enter_event, terminate) }
+                unsafe { completed_integrator_step::<M, fmi2Boolean>(Standard::Fmi2, c, enter_event, terminate) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status {

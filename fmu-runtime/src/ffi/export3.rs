@@ -1,7 +1,8 @@
 //! [`export_fmi3!`](crate::export_fmi3): the macro that defines, in a model crate, every
 //! function of FMI 3.0's `fmi3Functions.h` as a thin `extern "C"` wrapper around
-//! [`super::wrappers3`] (and the FMI 2.0 wrappers' `…_in` forms where both standards
-//! share a function). FMPy refuses an FMU that lacks any of them; the functions of a
+//! [`super::wrappers3`] (and the shared wrappers, called with
+//! [`Standard::Fmi3`](crate::instance::Standard::Fmi3), where both standards have the
+//! function). FMPy refuses an FMU that lacks any of them; the functions of a
 //! capability this FMU does not declare (clocks, Configuration Mode, Scheduled Execution,
 //! adjoint derivatives) are refused with the reason.
 
@@ -129,114 +130,18 @@ macro_rules! export_fmi3 {
                 // SAFETY: the host's pointers, checked inside.
                 unsafe { set_boolean3::<M>(c, vr, nvr, values.cast::<fmi3BooleanByte>(), n) }
             }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3GetFloat32(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Float32, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::GetOther(OtherType::Float32), OtherType::Float32, vr, nvr, values.cast_const().cast(), n, (size_of::<fmi3Float32>(), align_of::<fmi3Float32>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3SetFloat32(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Float32, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::SetOther(OtherType::Float32), OtherType::Float32, vr, nvr, values.cast(), n, (size_of::<fmi3Float32>(), align_of::<fmi3Float32>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3GetInt8(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int8, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::GetOther(OtherType::Int8), OtherType::Int8, vr, nvr, values.cast_const().cast(), n, (size_of::<fmi3Int8>(), align_of::<fmi3Int8>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3SetInt8(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int8, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::SetOther(OtherType::Int8), OtherType::Int8, vr, nvr, values.cast(), n, (size_of::<fmi3Int8>(), align_of::<fmi3Int8>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3GetUInt8(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3UInt8, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::GetOther(OtherType::UInt8), OtherType::UInt8, vr, nvr, values.cast_const().cast(), n, (size_of::<fmi3UInt8>(), align_of::<fmi3UInt8>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3SetUInt8(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3UInt8, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::SetOther(OtherType::UInt8), OtherType::UInt8, vr, nvr, values.cast(), n, (size_of::<fmi3UInt8>(), align_of::<fmi3UInt8>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3GetInt16(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int16, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::GetOther(OtherType::Int16), OtherType::Int16, vr, nvr, values.cast_const().cast(), n, (size_of::<fmi3Int16>(), align_of::<fmi3Int16>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3SetInt16(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int16, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::SetOther(OtherType::Int16), OtherType::Int16, vr, nvr, values.cast(), n, (size_of::<fmi3Int16>(), align_of::<fmi3Int16>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3GetUInt16(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3UInt16, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::GetOther(OtherType::UInt16), OtherType::UInt16, vr, nvr, values.cast_const().cast(), n, (size_of::<fmi3UInt16>(), align_of::<fmi3UInt16>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3SetUInt16(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3UInt16, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::SetOther(OtherType::UInt16), OtherType::UInt16, vr, nvr, values.cast(), n, (size_of::<fmi3UInt16>(), align_of::<fmi3UInt16>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3GetUInt32(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3UInt32, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::GetOther(OtherType::UInt32), OtherType::UInt32, vr, nvr, values.cast_const().cast(), n, (size_of::<fmi3UInt32>(), align_of::<fmi3UInt32>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3SetUInt32(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3UInt32, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::SetOther(OtherType::UInt32), OtherType::UInt32, vr, nvr, values.cast(), n, (size_of::<fmi3UInt32>(), align_of::<fmi3UInt32>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3GetInt64(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int64, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::GetOther(OtherType::Int64), OtherType::Int64, vr, nvr, values.cast_const().cast(), n, (size_of::<fmi3Int64>(), align_of::<fmi3Int64>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3SetInt64(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int64, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::SetOther(OtherType::Int64), OtherType::Int64, vr, nvr, values.cast(), n, (size_of::<fmi3Int64>(), align_of::<fmi3Int64>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3GetUInt64(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3UInt64, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::GetOther(OtherType::UInt64), OtherType::UInt64, vr, nvr, values.cast_const().cast(), n, (size_of::<fmi3UInt64>(), align_of::<fmi3UInt64>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3SetUInt64(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3UInt64, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::SetOther(OtherType::UInt64), OtherType::UInt64, vr, nvr, values.cast(), n, (size_of::<fmi3UInt64>(), align_of::<fmi3UInt64>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3GetString(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3String, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::GetOther(OtherType::String), OtherType::String, vr, nvr, values.cast_const().cast(), n, (size_of::<fmi3String>(), align_of::<fmi3String>())) }
-            }
-            #[cfg_attr($unmangled, unsafe(no_mangle))]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3SetString(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3String, n: usize) -> fmi3Status {
-                // SAFETY: the host's pointers, checked inside.
-                unsafe { other_type3::<M>(c, Func::SetOther(OtherType::String), OtherType::String, vr, nvr, values.cast(), n, (size_of::<fmi3String>(), align_of::<fmi3String>())) }
-            }
+            // The nine other types of one shape: values of `fmi3<T>`, one per element.
+            $crate::fmi3_other_type_shims!($unmangled;
+                Float32 fmi3GetFloat32 fmi3SetFloat32 fmi3Float32,
+                Int8 fmi3GetInt8 fmi3SetInt8 fmi3Int8,
+                UInt8 fmi3GetUInt8 fmi3SetUInt8 fmi3UInt8,
+                Int16 fmi3GetInt16 fmi3SetInt16 fmi3Int16,
+                UInt16 fmi3GetUInt16 fmi3SetUInt16 fmi3UInt16,
+                UInt32 fmi3GetUInt32 fmi3SetUInt32 fmi3UInt32,
+                Int64 fmi3GetInt64 fmi3SetInt64 fmi3Int64,
+                UInt64 fmi3GetUInt64 fmi3SetUInt64 fmi3UInt64,
+                String fmi3GetString fmi3SetString fmi3String,
+            );
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
             pub unsafe extern "C" fn fmi3GetBinary(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _sizes: *mut usize, values: *mut fmi3Binary, n: usize) -> fmi3Status {
@@ -387,9 +292,9 @@ macro_rules! export_fmi3 {
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
-            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(c: fmi3Instance, no_set_prior: fmi3Boolean, enter: *mut fmi3Boolean, term: *mut fmi3Boolean) -> fmi3Status {
+            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(c: fmi3Instance, _no_set_prior: fmi3Boolean, enter: *mut fmi3Boolean, term: *mut fmi3Boolean) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { completed_integrator_step3::<M>(c, no_set_prior, enter, term) }
+                unsafe { completed_integrator_step::<M, fmi3Boolean>(Standard::Fmi3, c, enter, term) }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, t: fmi3Float64) -> fmi3Status {
@@ -440,7 +345,7 @@ macro_rules! export_fmi3 {
             #[allow(clippy::too_many_arguments)]
             pub unsafe extern "C" fn fmi3GetOutputDerivatives(c: fmi3Instance, _vr: *const fmi3ValueReference, _nvr: usize, _orders: *const fmi3Int32, _values: *mut fmi3Float64, _n: usize) -> fmi3Status {
                 // SAFETY: the host's pointers, checked inside.
-                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0") }
+                unsafe { unsupported::<M>(Standard::Fmi3, c, Func::GetOutputDerivatives, "maxOutputDerivativeOrder is 0") }
             }
             #[cfg_attr($unmangled, unsafe(no_mangle))]
             #[allow(clippy::too_many_arguments)]
@@ -454,5 +359,28 @@ macro_rules! export_fmi3 {
                 unsafe { unsupported::<M>(Standard::Fmi3, c, Func::ActivateModelPartition, "this FMU declares no ScheduledExecution interface") }
             }
         }
+    };
+}
+
+/// The getter and setter of each FMI 3.0 type this FMU has no variable of, for the types
+/// whose functions share one signature (`values` of `n` elements of `$ty`): both refuse
+/// through [`other_type3`](crate::ffi::other_type3) with the reason. Used by
+/// [`export_fmi3!`](crate::export_fmi3) only, inside its `fmi3_exports` module.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi3_other_type_shims {
+    ($unmangled:meta; $($kind:ident $get:ident $set:ident $ty:ty,)*) => {
+        $(
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
+            pub unsafe extern "C" fn $get(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut $ty, n: usize) -> fmi3Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { other_type3::<M>(c, Func::GetOther(OtherType::$kind), OtherType::$kind, vr, nvr, values.cast_const().cast(), n, (size_of::<$ty>(), align_of::<$ty>())) }
+            }
+            #[cfg_attr($unmangled, unsafe(no_mangle))]
+            pub unsafe extern "C" fn $set(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const $ty, n: usize) -> fmi3Status {
+                // SAFETY: the host's pointers, checked inside.
+                unsafe { other_type3::<M>(c, Func::SetOther(OtherType::$kind), OtherType::$kind, vr, nvr, values.cast(), n, (size_of::<$ty>(), align_of::<$ty>())) }
+            }
+        )*
     };
 }

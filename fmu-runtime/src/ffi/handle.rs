@@ -177,7 +177,7 @@ pub(super) unsafe fn state_mut<'a, M: Model>(
             &format!(
                 "argument {arg} is NULL (expected a state returned by {} or {})",
                 inst.fname(Func::GetFmuState),
-                inst.fname(Func::DeSerializeFmuState)
+                inst.fname(Func::DeserializeFmuState)
             ),
         ));
     }

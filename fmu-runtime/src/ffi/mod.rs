@@ -37,8 +37,9 @@
 //! - `export.rs`: the [`export_fmi2!`](crate::export_fmi2) macro;
 //! - `types3.rs`, `wrappers3.rs`, `export3.rs`: the same for FMI 3.0 (its C types, the
 //!   generic bodies of its functions, the [`export_fmi3!`](crate::export_fmi3) macro). The
-//!   FMI 3.0 functions share the handle, the checks, the logger categories and, through the
-//!   FMI 2.0 wrappers' `…_in` forms, the bodies of the functions both standards have; an
+//!   FMI 3.0 functions share the handle, the checks, the logger categories, the checks of
+//!   the instantiation arguments both standards have, and the bodies of the functions both
+//!   standards have (one body, with the [`crate::instance::Standard`] as a parameter); an
 //!   instance remembers the standard it was created through ([`crate::instance::Standard`])
 //!   and refuses the other standard's functions.
 

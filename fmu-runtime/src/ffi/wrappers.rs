@@ -25,6 +25,71 @@ pub(super) fn fmu_type_message(fmu_type: fmi2Type, model_exchange: bool) -> Stri
     )
 }
 
+// ---- instantiation: the arguments both standards share -----------------------------------
+
+/// `instanceName`, which both standards require to be a non-empty string.
+///
+/// # Safety
+/// `p` is NULL or NUL-terminated.
+pub(super) unsafe fn instance_name_arg<'a>(p: fmi2String) -> Result<&'a str, String> {
+    // SAFETY: the caller's contract.
+    match unsafe { opt_str(p) } {
+        Ok(Some(n)) if !n.is_empty() => Ok(n),
+        Ok(Some(_)) => Err("argument instanceName is empty".into()),
+        Ok(None) => Err("argument instanceName is NULL".into()),
+        Err(e) => Err(format!("argument instanceName is {e}")),
+    }
+}
+
+/// The token that names the build (`fmuGUID` in FMI 2.0, `instantiationToken` in FMI 3.0:
+/// `arg`); [`Instance::instantiate_as`] compares it with the model's.
+///
+/// # Safety
+/// `p` is NULL or NUL-terminated.
+pub(super) unsafe fn token_arg<'a>(p: fmi2String, arg: &str) -> Result<&'a str, String> {
+    // SAFETY: the caller's contract.
+    match unsafe { opt_str(p) } {
+        Ok(Some(t)) => Ok(t),
+        Ok(None) => Err(format!("argument {arg} is NULL")),
+        Err(e) => Err(format!("argument {arg} is {e}")),
+    }
+}
+
+/// The resource location (`fmuResourceLocation` in FMI 2.0, `resourcePath` in FMI 3.0:
+/// `arg`), which no model reads: one that is not UTF-8 is ignored with a warning of
+/// `function`.
+///
+/// # Safety
+/// `p` is NULL or NUL-terminated.
+pub(super) unsafe fn resource_arg<'a>(
+    p: fmi2String,
+    arg: &str,
+    function: &str,
+    logger: &dyn Logger,
+) -> Option<&'a str> {
+    // SAFETY: the caller's contract.
+    match unsafe { opt_str(p) } {
+        Ok(r) => r,
+        Err(e) => {
+            logger.log(
+                Status::Warning,
+                Category::Warning,
+                &format!("{function}: {arg} is {e}; ignored, because this FMU reads no resources"),
+            );
+            None
+        }
+    }
+}
+
+/// The pointer the host holds for a new instance (NULL when the instance refused to be
+/// created: it has logged why).
+pub(super) fn new_handle<M: Model>(inst: Option<Instance<M>>) -> *mut c_void {
+    match inst {
+        Some(inst) => Box::into_raw(Box::new(Handle { magic: magic::<M>(), inst })).cast::<c_void>(),
+        None => std::ptr::null_mut(),
+    }
+}
+
 // ---- functions without an instance ------------------------------------------------------
 
 pub fn get_types_platform() -> fmi2String {
@@ -57,11 +122,8 @@ pub unsafe fn instantiate<M: Model>(
             None => (None, std::ptr::null_mut()),
         };
         // SAFETY: NULL or NUL-terminated, by the caller's contract.
-        let name = unsafe { opt_str(instance_name) };
-        let shown_name = match &name {
-            Ok(Some(n)) if !n.is_empty() => (*n).to_string(),
-            _ => "?".to_string(),
-        };
+        let name = unsafe { instance_name_arg(instance_name) };
+        let shown_name = name.as_deref().unwrap_or("?").to_string();
         let logger: Box<dyn Logger> = match host_logger {
             Some(l) => Box::new(CLogger { logger: l, env, name: CString::new(shown_name.clone()).unwrap_or_default() }),
             None => Box::new(NullLogger),
@@ -74,40 +136,23 @@ pub unsafe fn instantiate<M: Model>(
             return refuse(logger.as_ref(), "argument functions is NULL".into());
         }
         let name = match name {
-            Ok(Some(n)) if !n.is_empty() => n,
-            Ok(Some(_)) => return refuse(logger.as_ref(), "argument instanceName is empty".into()),
-            Ok(None) => return refuse(logger.as_ref(), "argument instanceName is NULL".into()),
-            Err(e) => return refuse(logger.as_ref(), format!("argument instanceName is {e}")),
+            Ok(n) => n,
+            Err(why) => return refuse(logger.as_ref(), why),
         };
         // fmi2Type has two values; anything else is refused here, with the value.
         if fmu_type != FMI2_MODEL_EXCHANGE && fmu_type != FMI2_CO_SIMULATION {
             return refuse(logger.as_ref(), fmu_type_message(fmu_type, M::INFO.model_exchange.is_some()));
         }
         // SAFETY: NULL or NUL-terminated, by the caller's contract.
-        let guid = match unsafe { opt_str(guid) } {
-            Ok(Some(g)) => g,
-            Ok(None) => return refuse(logger.as_ref(), "argument fmuGUID is NULL".into()),
-            Err(e) => return refuse(logger.as_ref(), format!("argument fmuGUID is {e}")),
+        let guid = match unsafe { token_arg(guid, "fmuGUID") } {
+            Ok(g) => g,
+            Err(why) => return refuse(logger.as_ref(), why),
         };
         // SAFETY: NULL or NUL-terminated, by the caller's contract.
-        let resource = match unsafe { opt_str(resource_location) } {
-            Ok(r) => r,
-            Err(e) => {
-                logger.log(
-                    Status::Warning,
-                    Category::Warning,
-                    &format!(
-                        "fmi2Instantiate: fmuResourceLocation is {e}; ignored, because this FMU reads no resources"
-                    ),
-                );
-                None
-            }
-        };
+        let resource =
+            unsafe { resource_arg(resource_location, "fmuResourceLocation", "fmi2Instantiate", logger.as_ref()) };
         let interface = if fmu_type == FMI2_CO_SIMULATION { Interface::CoSimulation } else { Interface::ModelExchange };
-        match Instance::<M>::instantiate(name, interface, guid, resource, logger, logging_on != fmi2False) {
-            Some(inst) => Box::into_raw(Box::new(Handle { magic: magic::<M>(), inst })).cast::<c_void>(),
-            None => std::ptr::null_mut(),
-        }
+        new_handle(Instance::<M>::instantiate(name, interface, guid, resource, logger, logging_on != fmi2False))
     }));
     result.unwrap_or(std::ptr::null_mut())
 }
@@ -268,11 +313,11 @@ macro_rules! setter {
     };
 }
 
-getter!(get_real, Func::GetReal, fmi2Real, get_real);
-getter!(get_integer, Func::GetInteger, fmi2Integer, get_integer);
+getter!(get_real, Func::GetFloat64, fmi2Real, get_real);
+getter!(get_integer, Func::GetInt32, fmi2Integer, get_integer);
 getter!(get_boolean, Func::GetBoolean, fmi2Boolean, get_boolean);
-setter!(set_real, Func::SetReal, fmi2Real, set_real);
-setter!(set_integer, Func::SetInteger, fmi2Integer, set_integer);
+setter!(set_real, Func::SetFloat64, fmi2Real, set_real);
+setter!(set_integer, Func::SetInt32, fmi2Integer, set_integer);
 setter!(set_boolean, Func::SetBoolean, fmi2Boolean, set_boolean);
 
 /// # Safety
@@ -582,7 +627,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     s: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    const F: Func = Func::DeSerializeFmuState;
+    const F: Func = Func::DeserializeFmuState;
     // SAFETY: see the function's contract.
     unsafe {
         with_instance_of::<M>(standard, c, F, |inst| {
@@ -654,7 +699,7 @@ pub unsafe fn unsupported<M: Model>(standard: Standard, c: fmi2Component, f: Fun
 /// # Safety
 /// `c` as in [`with_instance`]; `info` NULL or writable.
 pub unsafe fn new_discrete_states<M: Model>(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
-    const F: Func = Func::NewDiscreteStates;
+    const F: Func = Func::UpdateDiscreteStates;
     // SAFETY: see the function's contract.
     unsafe {
         with_instance::<M>(c, F, |inst| {
@@ -662,7 +707,7 @@ pub unsafe fn new_discrete_states<M: Model>(c: fmi2Component, info: *mut fmi2Eve
                 return s;
             }
             let out = array_arg!(inst, F, slice_mut(info, 1), "eventInfo", "fmi2EventInfo");
-            match inst.new_discrete_states() {
+            match inst.update_discrete_states() {
                 Ok(e) => {
                     let b = |v: bool| if v { fmi2True } else { fmi2False };
                     out[0] = fmi2EventInfo {
@@ -681,29 +726,35 @@ pub unsafe fn new_discrete_states<M: Model>(c: fmi2Component, info: *mut fmi2Eve
     }
 }
 
-/// `fmi2CompletedIntegratorStep`: both out arguments are written on success.
+/// `fmi2CompletedIntegratorStep` and `fmi3CompletedIntegratorStep` of `standard`, whose
+/// boolean is `B` (`fmi2Boolean`, `fmi3Boolean`; `noSetFMUStatePriorToCurrentPoint` is not
+/// read): both out arguments are written on success.
 ///
 /// # Safety
-/// `c` as in [`with_instance`]; `enter_event_mode` and `terminate` NULL or writable.
-pub unsafe fn completed_integrator_step<M: Model>(
+/// `c` as in [`with_instance_of`]; `enter_event_mode` and `terminate` NULL or writable.
+pub unsafe fn completed_integrator_step<M: Model, B: From<bool>>(
+    standard: Standard,
     c: fmi2Component,
-    _no_set_prior: fmi2Boolean,
-    enter_event_mode: *mut fmi2Boolean,
-    terminate: *mut fmi2Boolean,
+    enter_event_mode: *mut B,
+    terminate: *mut B,
 ) -> fmi2Status {
     const F: Func = Func::CompletedIntegratorStep;
+    let boolean = match standard {
+        Standard::Fmi2 => "fmi2Boolean",
+        Standard::Fmi3 => "fmi3Boolean",
+    };
     // SAFETY: see the function's contract.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance_of::<M>(standard, c, F, |inst| {
             if let Err(s) = inst.call_guard(F) {
                 return s;
             }
-            let enter = array_arg!(inst, F, slice_mut(enter_event_mode, 1), "enterEventMode", "fmi2Boolean");
-            let term = array_arg!(inst, F, slice_mut(terminate, 1), "terminateSimulation", "fmi2Boolean");
+            let enter = array_arg!(inst, F, slice_mut(enter_event_mode, 1), "enterEventMode", boolean);
+            let term = array_arg!(inst, F, slice_mut(terminate, 1), "terminateSimulation", boolean);
             match inst.completed_integrator_step() {
                 Ok((e, t)) => {
-                    enter[0] = if e { fmi2True } else { fmi2False };
-                    term[0] = if t { fmi2True } else { fmi2False };
+                    enter[0] = B::from(e);
+                    term[0] = B::from(t);
                     Status::Ok
                 }
                 Err(s) => s,

@@ -1,6 +1,6 @@
 //! The body of every exported FMI 3.0 function, generic over the model. The same checks
 //! and the same instance as FMI 2.0 ([`super::wrappers`]); a function shared by both
-//! standards is the FMI 2.0 wrapper's `…_in` form called with [`Standard::Fmi3`]. An
+//! standards is the shared wrapper called with [`Standard::Fmi3`]. An
 //! instance created by `fmi2Instantiate` is refused by every FMI 3.0 function, and the
 //! reverse ([`super::handle::with_instance_of`]).
 
@@ -11,6 +11,7 @@ use super::checks::*;
 use super::handle::*;
 use super::logger::C3Logger;
 use super::types3::*;
+use super::wrappers::{instance_name_arg, new_handle, resource_arg, token_arg};
 use crate::Model;
 use crate::instance::{Func, Instance, Interface, OtherType, Standard, Status};
 use crate::logging::{Logger, NullLogger};
@@ -52,17 +53,14 @@ unsafe fn instantiate3<M: Model>(
             std::ptr::null_mut()
         };
         // SAFETY: NULL or NUL-terminated, by the caller's contract.
-        let name = match unsafe { opt_str(instance_name) } {
-            Ok(Some(n)) if !n.is_empty() => n,
-            Ok(Some(_)) => return refuse(logger.as_ref(), "argument instanceName is empty".into()),
-            Ok(None) => return refuse(logger.as_ref(), "argument instanceName is NULL".into()),
-            Err(e) => return refuse(logger.as_ref(), format!("argument instanceName is {e}")),
+        let name = match unsafe { instance_name_arg(instance_name) } {
+            Ok(n) => n,
+            Err(why) => return refuse(logger.as_ref(), why),
         };
         // SAFETY: NULL or NUL-terminated, by the caller's contract.
-        let token = match unsafe { opt_str(token) } {
-            Ok(Some(t)) => t,
-            Ok(None) => return refuse(logger.as_ref(), "argument instantiationToken is NULL".into()),
-            Err(e) => return refuse(logger.as_ref(), format!("argument instantiationToken is {e}")),
+        let token = match unsafe { token_arg(token, "instantiationToken") } {
+            Ok(t) => t,
+            Err(why) => return refuse(logger.as_ref(), why),
         };
         if let Some((event_mode_used, n_required)) = co_simulation_flags {
             if event_mode_used {
@@ -82,21 +80,8 @@ unsafe fn instantiate3<M: Model>(
             }
         }
         // SAFETY: NULL or NUL-terminated, by the caller's contract.
-        let resource = match unsafe { opt_str(resource_path) } {
-            Ok(r) => r,
-            Err(e) => {
-                logger.log(
-                    Status::Warning,
-                    Category::Warning,
-                    &format!("{f}: resourcePath is {e}; ignored, because this FMU reads no resources"),
-                );
-                None
-            }
-        };
-        match Instance::<M>::instantiate_as(S3, name, interface, token, resource, logger, logging_on) {
-            Some(inst) => Box::into_raw(Box::new(Handle { magic: magic::<M>(), inst })).cast::<c_void>(),
-            None => std::ptr::null_mut(),
-        }
+        let resource = unsafe { resource_arg(resource_path, "resourcePath", f, logger.as_ref()) };
+        new_handle(Instance::<M>::instantiate_as(S3, name, interface, token, resource, logger, logging_on))
     }));
     result.unwrap_or(std::ptr::null_mut())
 }
@@ -268,11 +253,11 @@ macro_rules! setter3 {
     };
 }
 
-getter3!(get_float64_3, Func::GetReal, VarType::Real, fmi3Float64, |v| v);
-getter3!(get_int32_3, Func::GetInteger, VarType::Integer, fmi3Int32, |v| v as i32);
+getter3!(get_float64_3, Func::GetFloat64, VarType::Real, fmi3Float64, |v| v);
+getter3!(get_int32_3, Func::GetInt32, VarType::Integer, fmi3Int32, |v| v as i32);
 getter3!(get_boolean3, Func::GetBoolean, VarType::Boolean, fmi3Boolean, |v| v != 0.0);
-setter3!(set_float64_3, Func::SetReal, VarType::Real, fmi3Float64, |v| v);
-setter3!(set_int32_3, Func::SetInteger, VarType::Integer, fmi3Int32, f64::from);
+setter3!(set_float64_3, Func::SetFloat64, VarType::Real, fmi3Float64, |v| v);
+setter3!(set_int32_3, Func::SetInt32, VarType::Integer, fmi3Int32, f64::from);
 // The C type in messages is fmi3Boolean: the bytes are read as fmi3BooleanByte only so
 // that any non-zero byte a C host passes is a true value.
 setter3!(set_boolean3, Func::SetBoolean, VarType::Boolean, fmi3BooleanByte, "fmi3Boolean", |b| if b != 0 {
@@ -481,7 +466,7 @@ pub unsafe fn update_discrete_states3<M: Model>(
     next_event_time_defined: *mut fmi3Boolean,
     next_event_time: *mut fmi3Float64,
 ) -> fmi3Status {
-    const F: Func = Func::NewDiscreteStates;
+    const F: Func = Func::UpdateDiscreteStates;
     // SAFETY: see the function's contract.
     unsafe {
         with_instance_of::<M>(S3, c, F, |inst| {
@@ -502,7 +487,7 @@ pub unsafe fn update_discrete_states3<M: Model>(
                 array_arg!(inst, F, slice_mut(values_changed, 1), "valuesOfContinuousStatesChanged", "fmi3Boolean");
             let def = array_arg!(inst, F, slice_mut(next_event_time_defined, 1), "nextEventTimeDefined", "fmi3Boolean");
             let next = array_arg!(inst, F, slice_mut(next_event_time, 1), "nextEventTime", "fmi3Float64");
-            match inst.new_discrete_states() {
+            match inst.update_discrete_states() {
                 Ok(e) => {
                     need[0] = e.new_discrete_states_needed;
                     term[0] = e.terminate_simulation;
@@ -510,37 +495,6 @@ pub unsafe fn update_discrete_states3<M: Model>(
                     val[0] = e.values_of_continuous_states_changed;
                     def[0] = e.next_event_time_defined;
                     next[0] = e.next_event_time;
-                    Status::Ok
-                }
-                Err(s) => s,
-            }
-        })
-    }
-}
-
-/// `fmi3CompletedIntegratorStep`: both out arguments are written on success.
-///
-/// # Safety
-/// `c` as in [`with_instance_of`]; each out pointer NULL or writable.
-pub unsafe fn completed_integrator_step3<M: Model>(
-    c: fmi3Instance,
-    _no_set_prior: fmi3Boolean,
-    enter_event_mode: *mut fmi3Boolean,
-    terminate_simulation: *mut fmi3Boolean,
-) -> fmi3Status {
-    const F: Func = Func::CompletedIntegratorStep;
-    // SAFETY: see the function's contract.
-    unsafe {
-        with_instance_of::<M>(S3, c, F, |inst| {
-            if let Err(s) = inst.call_guard(F) {
-                return s;
-            }
-            let enter = array_arg!(inst, F, slice_mut(enter_event_mode, 1), "enterEventMode", "fmi3Boolean");
-            let term = array_arg!(inst, F, slice_mut(terminate_simulation, 1), "terminateSimulation", "fmi3Boolean");
-            match inst.completed_integrator_step() {
-                Ok((e, t)) => {
-                    enter[0] = e;
-                    term[0] = t;
                     Status::Ok
                 }
                 Err(s) => s,

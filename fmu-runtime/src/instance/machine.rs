@@ -144,7 +144,9 @@ pub(super) const ANY_BUT_FATAL: u8 = INST | INIT | EVENT | CT | STEP | TERM | ER
 /// both interfaces (FMI 2.0.4 §3.2.3, Model Exchange, and §4.2.4, Co-Simulation), whose
 /// interface-specific states (`StepComplete`; `EventMode`, `ContinuousTimeMode`) never
 /// meet in one instance. A function of one interface only ([`Func::interface`]) is also
-/// refused, with that reason, in an instance of the other.
+/// refused, with that reason, in an instance of the other. A function both standards have
+/// is named as FMI 3.0 names it (`GetFloat64` is `fmi2GetReal` and `fmi3GetFloat64`);
+/// [`Func::name_in`] gives each standard's C name.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Func {
     SetDebugLogging,
@@ -154,12 +156,12 @@ pub enum Func {
     ExitInitializationMode,
     Terminate,
     Reset,
-    GetReal,
-    GetInteger,
+    GetFloat64,
+    GetInt32,
     GetBoolean,
     GetString,
-    SetReal,
-    SetInteger,
+    SetFloat64,
+    SetInt32,
     SetBoolean,
     SetString,
     GetFmuState,
@@ -167,10 +169,10 @@ pub enum Func {
     FreeFmuState,
     SerializedFmuStateSize,
     SerializeFmuState,
-    DeSerializeFmuState,
+    DeserializeFmuState,
     GetDirectionalDerivative,
     SetRealInputDerivatives,
-    GetRealOutputDerivatives,
+    GetOutputDerivatives,
     DoStep,
     CancelStep,
     GetStatus,
@@ -179,7 +181,7 @@ pub enum Func {
     GetBooleanStatus,
     GetStringStatus,
     EnterEventMode,
-    NewDiscreteStates,
+    UpdateDiscreteStates,
     EnterContinuousTimeMode,
     CompletedIntegratorStep,
     SetTime,
@@ -218,12 +220,12 @@ impl Func {
             Func::ExitInitializationMode => "fmi2ExitInitializationMode",
             Func::Terminate => "fmi2Terminate",
             Func::Reset => "fmi2Reset",
-            Func::GetReal => "fmi2GetReal",
-            Func::GetInteger => "fmi2GetInteger",
+            Func::GetFloat64 => "fmi2GetReal",
+            Func::GetInt32 => "fmi2GetInteger",
             Func::GetBoolean => "fmi2GetBoolean",
             Func::GetString => "fmi2GetString",
-            Func::SetReal => "fmi2SetReal",
-            Func::SetInteger => "fmi2SetInteger",
+            Func::SetFloat64 => "fmi2SetReal",
+            Func::SetInt32 => "fmi2SetInteger",
             Func::SetBoolean => "fmi2SetBoolean",
             Func::SetString => "fmi2SetString",
             Func::GetFmuState => "fmi2GetFMUstate",
@@ -231,10 +233,10 @@ impl Func {
             Func::FreeFmuState => "fmi2FreeFMUstate",
             Func::SerializedFmuStateSize => "fmi2SerializedFMUstateSize",
             Func::SerializeFmuState => "fmi2SerializeFMUstate",
-            Func::DeSerializeFmuState => "fmi2DeSerializeFMUstate",
+            Func::DeserializeFmuState => "fmi2DeSerializeFMUstate",
             Func::GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
             Func::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
-            Func::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
+            Func::GetOutputDerivatives => "fmi2GetRealOutputDerivatives",
             Func::DoStep => "fmi2DoStep",
             Func::CancelStep => "fmi2CancelStep",
             Func::GetStatus => "fmi2GetStatus",
@@ -243,7 +245,7 @@ impl Func {
             Func::GetBooleanStatus => "fmi2GetBooleanStatus",
             Func::GetStringStatus => "fmi2GetStringStatus",
             Func::EnterEventMode => "fmi2EnterEventMode",
-            Func::NewDiscreteStates => "fmi2NewDiscreteStates",
+            Func::UpdateDiscreteStates => "fmi2NewDiscreteStates",
             Func::EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
             Func::CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
             Func::SetTime => "fmi2SetTime",
@@ -266,12 +268,12 @@ impl Func {
             Func::ExitInitializationMode => "fmi3ExitInitializationMode",
             Func::Terminate => "fmi3Terminate",
             Func::Reset => "fmi3Reset",
-            Func::GetReal => "fmi3GetFloat64",
-            Func::GetInteger => "fmi3GetInt32",
+            Func::GetFloat64 => "fmi3GetFloat64",
+            Func::GetInt32 => "fmi3GetInt32",
             Func::GetBoolean => "fmi3GetBoolean",
             Func::GetString => "fmi3GetString",
-            Func::SetReal => "fmi3SetFloat64",
-            Func::SetInteger => "fmi3SetInt32",
+            Func::SetFloat64 => "fmi3SetFloat64",
+            Func::SetInt32 => "fmi3SetInt32",
             Func::SetBoolean => "fmi3SetBoolean",
             Func::SetString => "fmi3SetString",
             Func::GetFmuState => "fmi3GetFMUState",
@@ -279,12 +281,12 @@ impl Func {
             Func::FreeFmuState => "fmi3FreeFMUState",
             Func::SerializedFmuStateSize => "fmi3SerializedFMUStateSize",
             Func::SerializeFmuState => "fmi3SerializeFMUState",
-            Func::DeSerializeFmuState => "fmi3DeserializeFMUState",
+            Func::DeserializeFmuState => "fmi3DeserializeFMUState",
             Func::GetDirectionalDerivative => "fmi3GetDirectionalDerivative",
-            Func::GetRealOutputDerivatives => "fmi3GetOutputDerivatives",
+            Func::GetOutputDerivatives => "fmi3GetOutputDerivatives",
             Func::DoStep => "fmi3DoStep",
             Func::EnterEventMode => "fmi3EnterEventMode",
-            Func::NewDiscreteStates => "fmi3UpdateDiscreteStates",
+            Func::UpdateDiscreteStates => "fmi3UpdateDiscreteStates",
             Func::EnterContinuousTimeMode => "fmi3EnterContinuousTimeMode",
             Func::CompletedIntegratorStep => "fmi3CompletedIntegratorStep",
             Func::SetTime => "fmi3SetTime",
@@ -352,7 +354,7 @@ impl Func {
     pub const fn interface(self) -> Option<Interface> {
         match self {
             Func::SetRealInputDerivatives
-            | Func::GetRealOutputDerivatives
+            | Func::GetOutputDerivatives
             | Func::DoStep
             | Func::CancelStep
             | Func::GetStatus
@@ -361,7 +363,7 @@ impl Func {
             | Func::GetBooleanStatus
             | Func::GetStringStatus => Some(Interface::CoSimulation),
             Func::EnterEventMode
-            | Func::NewDiscreteStates
+            | Func::UpdateDiscreteStates
             | Func::EnterContinuousTimeMode
             | Func::CompletedIntegratorStep
             | Func::SetTime
@@ -400,18 +402,18 @@ impl Func {
             Func::ExitInitializationMode => INIT,
             Func::Terminate => INST | INIT | EVENT | CT | STEP | TERM,
             Func::Reset => ANY_BUT_FATAL,
-            Func::GetReal | Func::GetInteger | Func::GetBoolean | Func::GetString => {
+            Func::GetFloat64 | Func::GetInt32 | Func::GetBoolean | Func::GetString => {
                 INIT | EVENT | CT | STEP | TERM | ERR
             }
             // Which variable may be set in which state is checked per variable
             // (`Instance::check_set`): in ContinuousTimeMode continuous inputs only.
-            Func::SetReal | Func::SetInteger | Func::SetBoolean | Func::SetString => INST | INIT | EVENT | CT | STEP,
+            Func::SetFloat64 | Func::SetInt32 | Func::SetBoolean | Func::SetString => INST | INIT | EVENT | CT | STEP,
             Func::GetFmuState | Func::SerializedFmuStateSize | Func::SerializeFmuState => ANY_BUT_FATAL,
-            Func::SetFmuState | Func::DeSerializeFmuState => ANY_BUT_FATAL,
+            Func::SetFmuState | Func::DeserializeFmuState => ANY_BUT_FATAL,
             Func::FreeFmuState => ANY_BUT_FATAL | FATAL,
             Func::GetDirectionalDerivative => INIT | EVENT | CT | STEP | TERM | ERR,
             Func::SetRealInputDerivatives => INST | INIT | STEP,
-            Func::GetRealOutputDerivatives => STEP | TERM | ERR,
+            Func::GetOutputDerivatives => STEP | TERM | ERR,
             Func::DoStep => STEP,
             Func::CancelStep => 0,
             Func::GetStatus
@@ -420,7 +422,7 @@ impl Func {
             | Func::GetBooleanStatus
             | Func::GetStringStatus => STEP | TERM | ERR,
             Func::EnterEventMode => EVENT | CT,
-            Func::NewDiscreteStates | Func::EnterContinuousTimeMode => EVENT,
+            Func::UpdateDiscreteStates | Func::EnterContinuousTimeMode => EVENT,
             Func::CompletedIntegratorStep | Func::SetContinuousStates => CT,
             Func::SetTime => EVENT | CT,
             Func::GetEventIndicators | Func::GetContinuousStates => INIT | EVENT | CT | TERM | ERR,
@@ -428,8 +430,8 @@ impl Func {
             Func::GetNominalsOfContinuousStates => INST | EVENT | CT | TERM | ERR,
             // FMI 3.0: the getters and setters of the types without variables are allowed
             // where those of Float64 are (and refuse any non-empty request).
-            Func::GetOther(_) => Func::GetReal.allowed(),
-            Func::SetOther(_) => Func::SetReal.allowed(),
+            Func::GetOther(_) => Func::GetFloat64.allowed(),
+            Func::SetOther(_) => Func::SetFloat64.allowed(),
             Func::GetNumberOfVariableDependencies | Func::GetVariableDependencies => ANY_BUT_FATAL,
             // No structural parameters, no clocks, no event mode in Co-Simulation, no
             // Scheduled Execution, no adjoint derivatives: allowed nowhere (FMI 3.0 ties each

@@ -137,12 +137,12 @@ fn in_mode(mode: Mode) -> (Instance<MeToy>, Log) {
     }
     match mode {
         Mode::Instantiated | Mode::InitializationMode => {}
-        Mode::Fatal => i.poison(Func::GetReal, "test"),
+        Mode::Fatal => i.poison(Func::GetFloat64, "test"),
         _ => {
             assert_eq!(i.exit_initialization_mode(), Status::Ok);
             match mode {
                 Mode::ContinuousTimeMode => {
-                    i.new_discrete_states().unwrap();
+                    i.update_discrete_states().unwrap();
                     assert_eq!(i.enter_continuous_time_mode(), Status::Ok);
                 }
                 Mode::Terminated => assert_eq!(i.terminate(), Status::Ok),
@@ -168,7 +168,7 @@ fn model_exchange_functions_follow_the_table_in_every_state() {
     type Call = fn(&mut Instance<MeToy>) -> Status;
     let calls: &[(Func, Call)] = &[
         (Func::EnterEventMode, |i| i.enter_event_mode()),
-        (Func::NewDiscreteStates, |i| ok_of(i.new_discrete_states())),
+        (Func::UpdateDiscreteStates, |i| ok_of(i.update_discrete_states())),
         (Func::EnterContinuousTimeMode, |i| i.enter_continuous_time_mode()),
         (Func::CompletedIntegratorStep, |i| ok_of(i.completed_integrator_step())),
         (Func::SetTime, |i| i.set_time(0.5)),
@@ -178,8 +178,8 @@ fn model_exchange_functions_follow_the_table_in_every_state() {
         (Func::GetContinuousStates, |i| i.get_continuous_states(&mut [0.0])),
         (Func::GetNominalsOfContinuousStates, |i| i.get_nominals_of_continuous_states(&mut [0.0])),
         (Func::GetDirectionalDerivative, |i| i.get_directional_derivative(&[Y], &[U], &[1.0], &mut [0.0])),
-        (Func::GetReal, |i| i.get_real(&[Y], &mut [0.0])),
-        (Func::SetReal, |i| i.set_real(&[U], &[0.5])),
+        (Func::GetFloat64, |i| i.get_real(&[Y], &mut [0.0])),
+        (Func::SetFloat64, |i| i.set_real(&[U], &[0.5])),
         (Func::Terminate, |i| i.terminate()),
         (Func::DoStep, |i| {
             let t = i.time();
@@ -251,9 +251,9 @@ fn the_latch_changes_in_new_discrete_states_only() {
     assert_eq!(i.set_continuous_states(&[0.5]), Status::Ok);
     assert_eq!(s(&mut i), 1.0, "still the latched sign in Continuous-Time Mode");
     assert_eq!(i.enter_event_mode(), Status::Ok);
-    assert_eq!(i.new_discrete_states(), Ok(EventInfo::default()));
+    assert_eq!(i.update_discrete_states(), Ok(EventInfo::default()));
     assert_eq!(s(&mut i), -1.0);
-    assert_eq!(i.new_discrete_states(), Ok(EventInfo::default()), "converged");
+    assert_eq!(i.update_discrete_states(), Ok(EventInfo::default()), "converged");
     assert_eq!(i.enter_continuous_time_mode(), Status::Ok);
     assert_eq!(i.completed_integrator_step(), Ok((false, false)));
 }

@@ -133,11 +133,12 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    /// `fmi2NewDiscreteStates`: updates the discrete states once; the model's update is
-    /// idempotent, so one call settles them and `newDiscreteStatesNeeded` is always false.
-    /// No continuous state jumps, no time events, the nominals are fixed.
-    pub fn new_discrete_states(&mut self) -> Result<EventInfo, Status> {
-        const F: Func = Func::NewDiscreteStates;
+    /// `fmi3UpdateDiscreteStates` (`fmi2NewDiscreteStates`): updates the discrete states
+    /// once; the model's update is idempotent, so one call settles them and
+    /// `newDiscreteStatesNeeded` is always false. No continuous state jumps, no time
+    /// events, the nominals are fixed.
+    pub fn update_discrete_states(&mut self) -> Result<EventInfo, Status> {
+        const F: Func = Func::UpdateDiscreteStates;
         self.guard(F)?;
         let Some(model) = self.model.as_mut() else {
             return Err(self.fail(F, "internal: no model in Event Mode"));

@@ -13,7 +13,7 @@ impl<M: Model> Instance<M> {
     pub fn state_guard(&mut self, f: Func) -> Result<(), Status> {
         self.guard(f)?;
         let serializing =
-            matches!(f, Func::SerializedFmuStateSize | Func::SerializeFmuState | Func::DeSerializeFmuState);
+            matches!(f, Func::SerializedFmuStateSize | Func::SerializeFmuState | Func::DeserializeFmuState);
         let missing = if !M::INFO.can_get_and_set_fmu_state {
             Some("canGetAndSetFMUstate")
         } else if serializing && !M::INFO.can_serialize_fmu_state {
@@ -222,7 +222,7 @@ impl<M: Model> Instance<M> {
     /// state. The instance itself is unchanged until `fmi2SetFMUstate`; any mode but Fatal
     /// will do, in particular a fresh, not initialized instance.
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Result<FmuState<M>, Status> {
-        const F: Func = Func::DeSerializeFmuState;
+        const F: Func = Func::DeserializeFmuState;
         self.state_guard(F)?;
         match state::deserialize::<M>(bytes, &self.guid) {
             Ok(s) => {

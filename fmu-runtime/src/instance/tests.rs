@@ -146,8 +146,8 @@ fn allowed_states_table_is_enforced() {
         (Func::ExitInitializationMode, |i| i.exit_initialization_mode()),
         (Func::Terminate, |i| i.terminate()),
         (Func::Reset, |i| i.reset()),
-        (Func::GetReal, |i| i.get_real(&[X], &mut [0.0])),
-        (Func::SetReal, |i| i.set_real(&[U], &[0.5])),
+        (Func::GetFloat64, |i| i.get_real(&[X], &mut [0.0])),
+        (Func::SetFloat64, |i| i.set_real(&[U], &[0.5])),
         (Func::DoStep, |i| {
             let t = i.time();
             i.do_step(t, 0.1)
@@ -158,7 +158,7 @@ fn allowed_states_table_is_enforced() {
         (Func::FreeFmuState, |i| i.free_fmu_state()),
         (Func::SerializedFmuStateSize, |i| ok_of(i.serialized_fmu_state_size(&saved().0))),
         (Func::SerializeFmuState, |i| i.serialize_fmu_state(&saved().0, &mut [0; 1024])),
-        (Func::DeSerializeFmuState, |i| ok_of(i.deserialize_fmu_state(&saved().1))),
+        (Func::DeserializeFmuState, |i| ok_of(i.deserialize_fmu_state(&saved().1))),
     ];
     // The Model Exchange states cannot be reached by a Co-Simulation instance; me_tests.rs
     // checks the table there.

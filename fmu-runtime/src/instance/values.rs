@@ -118,11 +118,11 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        self.get_values(Func::GetReal, VarType::Real, vrs, |i, v| out[i] = v)
+        self.get_values(Func::GetFloat64, VarType::Real, vrs, |i, v| out[i] = v)
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        self.get_values(Func::GetInteger, VarType::Integer, vrs, |i, v| out[i] = v as i32)
+        self.get_values(Func::GetInt32, VarType::Integer, vrs, |i, v| out[i] = v as i32)
     }
 
     /// Booleans as `fmi2Boolean` (1 or 0).
@@ -199,11 +199,25 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.guard(f) {
             return s;
         }
-        // Validate everything first, so that a refused call writes nothing.
+        self.write_values(f, ty, vrs, get, |i| format!("vr[{i}] = {}", vrs[i]))
+    }
+
+    /// The one value path of every setter of both standards, after the state check: the
+    /// table indices `vrs` (FMI 3.0 arrays already expanded to their elements) are checked
+    /// first, all of them, so that a refused call writes nothing; a refusal names the value
+    /// at position `i` as `name(i)` does (the arguments of the standard called).
+    pub(super) fn write_values(
+        &mut self,
+        f: Func,
+        ty: VarType,
+        vrs: &[u32],
+        get: impl Fn(usize) -> f64,
+        name: impl Fn(usize) -> String,
+    ) -> Status {
         for (i, &vr) in vrs.iter().enumerate() {
             let checked = Self::check_vr(vr, ty).and_then(|v| self.check_set(v, get(i)));
             if let Err(msg) = checked {
-                return self.fail(f, &format!("vr[{i}] = {vr}: {msg}"));
+                return self.fail(f, &format!("{}: {msg}", name(i)));
             }
         }
         let mut changed = false;
@@ -235,11 +249,11 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        self.set_values(Func::SetReal, VarType::Real, vrs, |i| values[i])
+        self.set_values(Func::SetFloat64, VarType::Real, vrs, |i| values[i])
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        self.set_values(Func::SetInteger, VarType::Integer, vrs, |i| f64::from(values[i]))
+        self.set_values(Func::SetInt32, VarType::Integer, vrs, |i| f64::from(values[i]))
     }
 
     /// Booleans: any nonzero `fmi2Boolean` is true (C convention).

@@ -283,22 +283,22 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.expand(f, ty, vrs, n_values, false) {
             return s;
         }
-        // Every value is checked here first, so that a refusal names the FMI 3.0 value
-        // reference and the position in `values` (the FMI 2.0 check below would name the
-        // table index of an element, which is no FMI 3.0 value reference).
-        let mut at = 0;
-        for (j, &vr) in vrs.iter().enumerate() {
-            let n = self.layout3().len_at[vr as usize] as usize;
-            for v in &M::variables()[vr as usize..vr as usize + n] {
-                if let Err(msg) = self.check_set(v, get(at)) {
-                    return self.fail(f, &format!("valueReferences[{j}] = {vr}, values[{at}]: {msg}"));
-                }
-                at += 1;
-            }
-        }
+        // A refusal names the FMI 3.0 value reference and the position in `values` (the
+        // table index of an element is no FMI 3.0 value reference).
+        // Both are taken out of the layout for the call (no allocation) and put back.
         let idx = std::mem::take(&mut self.layout3_mut().idx);
-        let status = self.set_values(f, ty, &idx, get);
+        let len_at = std::mem::take(&mut self.layout3_mut().len_at);
+        let name = |at: usize| {
+            let (mut j, mut first) = (0, 0);
+            while first + len_at[vrs[j] as usize] as usize <= at {
+                first += len_at[vrs[j] as usize] as usize;
+                j += 1;
+            }
+            format!("valueReferences[{j}] = {}, values[{at}]", vrs[j])
+        };
+        let status = self.write_values(f, ty, &idx, get, name);
         self.layout3_mut().idx = idx;
+        self.layout3_mut().len_at = len_at;
         status
     }
 
