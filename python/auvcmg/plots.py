@@ -70,6 +70,16 @@ def plots(res, out, case):
             if extra is not None:
                 ax.plot(t, extra[:, i], color=c, label=extra_labels[i], lw=1.0, ls=":")
 
+    def tracked_and_error(actual, reference, labels, ref_labels, title, error, error_labels, error_title, name):
+        """Two panels in rad/s: a tracked quantity beside its reference, and the error."""
+        fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+        tracked(axes[0], actual, reference, labels, ref_labels)
+        finish(axes[0], title, "rad/s", ncol=3)
+        lines(axes[1], error, error_labels)
+        finish(axes[1], error_title, "rad/s")
+        fig.tight_layout()
+        figs.append((name, fig))
+
     def path_3d(p, labels, title, name, invert_z=False):
         fig = plt.figure(figsize=(6.5, 6))
         ax = fig.add_subplot(projection="3d")
@@ -103,24 +113,17 @@ def plots(res, out, case):
     figs.append((f"fig{n:02d}_quaternion_error", fig))
     n += 1
 
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
-    tracked(axes[0], vec(res, "plant.nu2", 3), vec(res, "ctrl.nu_d", 3), ["p", "q", "r"], ["p_d", "q_d", "r_d"])
-    finish(axes[0], "Body rates nu2 (dashed: desired nu_d)", "rad/s", ncol=3)
-    lines(axes[1], vec(res, "ctrl.nu_e", 3), ["p_e", "q_e", "r_e"])
-    finish(axes[1], "Angular-velocity error nu_e", "rad/s")
-    fig.tight_layout()
-    figs.append((f"fig{n:02d}_rate_error", fig))
+    tracked_and_error(vec(res, "plant.nu2", 3), vec(res, "ctrl.nu_d", 3), ["p", "q", "r"], ["p_d", "q_d", "r_d"],
+                      "Body rates nu2 (dashed: desired nu_d)", vec(res, "ctrl.nu_e", 3), ["p_e", "q_e", "r_e"],
+                      "Angular-velocity error nu_e", f"fig{n:02d}_rate_error")
     n += 1
 
     s = vec(res, "ctrl.s", 3)
     sh = vec(res, "ctrl.s_hat", 3)
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
-    tracked(axes[0], s, sh, [f"S{i + 1}" for i in range(3)], [f"S^{i + 1}" for i in range(3)])
-    finish(axes[0], "Sliding variable S (dashed: observer estimate S^)", "rad/s", ncol=3)
-    lines(axes[1], s - sh, [f"S{i + 1} - S^{i + 1}" for i in range(3)])
-    finish(axes[1], "Observer estimation error S - S^", "rad/s")
-    fig.tight_layout()
-    figs.append((f"fig{n:02d}_sliding_and_estimation_error", fig))
+    tracked_and_error(s, sh, [f"S{i + 1}" for i in range(3)], [f"S^{i + 1}" for i in range(3)],
+                      "Sliding variable S (dashed: observer estimate S^)", s - sh,
+                      [f"S{i + 1} - S^{i + 1}" for i in range(3)], "Observer estimation error S - S^",
+                      f"fig{n:02d}_sliding_and_estimation_error")
     n += 1
 
     taud = vec(res, "ctrl.tau_d", 3)
