@@ -34,6 +34,10 @@
 //! - [`sim3`]: the FMI 3.0 editions through the `fmi` crate's FMI 3.0 import (variables,
 //!   elements of arrays by the FMI 2.0 names, start values, Co-Simulation instances), for
 //!   `cross_master`;
+//! - [`cross_master`]: an independent fixed-step master of the closed loop on the `fmi`
+//!   crate, both editions (the `cross_master` binary, `scripts/cross_check.py`);
+//! - [`me_master`]: the plant through Model Exchange with the master's own RK4 on the `fmi`
+//!   crate (the `me_master` binary, `host/tests/me_agreement.rs`);
 //! - [`recording`]: a recording `fmi2CallbackLogger` (C, see `src/c/`) and a capture of the
 //!   `fmi` crate's own logger;
 //! - [`md`]: the variables of a model description with every attribute (min, max, ...),
@@ -56,9 +60,11 @@
 
 pub mod campaign;
 pub mod closed_loop;
+pub mod cross_master;
 pub mod fmu_state;
 pub mod linearize;
 pub mod md;
+pub mod me_master;
 pub mod metrics;
 pub mod native;
 pub mod paths;

@@ -7,9 +7,7 @@
 //! - determinism: repeated runs, and runs in several threads at once, each with its own
 //!   instances, are bit-identical.
 
-#[allow(dead_code)] // the binary's module; this test uses part of it
-#[path = "../src/bin/cross_master/master.rs"]
-mod master;
+use fmu_host::cross_master as master;
 
 use std::path::PathBuf;
 use std::sync::Barrier;

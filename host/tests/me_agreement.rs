@@ -39,9 +39,7 @@
 //! rounding per step over the `N` steps. The bound is computed before the difference is
 //! looked at; the measured differences and bounds are printed.
 
-#[allow(dead_code)] // the binary's module; this test uses part of it
-#[path = "../src/bin/me_master/master.rs"]
-mod master;
+use fmu_host::me_master as master;
 
 use std::path::PathBuf;
 

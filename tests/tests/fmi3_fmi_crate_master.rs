@@ -16,9 +16,7 @@
 //!   `sim3` gives it instead differs from the archive's by exactly those attributes. When
 //!   this test fails because the import succeeds, `sim3`'s workaround is to go.
 
-#[allow(dead_code)] // the binary's module; this test uses part of it
-#[path = "../../host/src/bin/cross_master/master.rs"]
-mod master;
+use fmu_host::cross_master as master;
 
 use std::io::Read;
 

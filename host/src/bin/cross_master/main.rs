@@ -25,8 +25,7 @@
 //! [`fmu_host::native::ClosedLoop`]), so that a mistake in those
 //! cannot hide in both sides of the cross-tool comparison. Keep it separate.
 
-#[allow(dead_code)] // shared with host/tests/cross_master.rs, which uses the rest
-mod master;
+use fmu_host::cross_master as master;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

@@ -24,12 +24,8 @@
 //! (it reads the case file with `cross_master`'s parser), so that the agreement tests of
 //! `host/tests/me_agreement.rs` compare masters that cannot share a mistake.
 
-#[allow(dead_code)] // shared with host/tests/me_agreement.rs
-mod master;
-
-#[allow(dead_code)] // only its case-file parser is used here
-#[path = "../cross_master/master.rs"]
-mod cross;
+use fmu_host::cross_master as cross;
+use fmu_host::me_master as master;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

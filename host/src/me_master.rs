@@ -1,10 +1,10 @@
 //! A Model Exchange master for the packaged plant on the `fmi` crate: the plant is loaded
 //! as a Model Exchange FMU (`fmi2ModelExchange`) and integrated by this master's own classic
 //! fourth-order Runge-Kutta method at a fixed step; the controller, when there is one, is
-//! the packaged Co-Simulation FMU. Shared by the `me_master` binary and by
-//! `host/tests/me_agreement.rs` (which includes this file with `#[path]`).
+//! the packaged Co-Simulation FMU. Used by the `me_master` binary and by
+//! `host/tests/me_agreement.rs`.
 //!
-//! Independent of [`fmu_host::raw`] and [`fmu_host::closed_loop`] on purpose (like
+//! Independent of [`crate::raw`] and [`crate::closed_loop`] on purpose (like
 //! `cross_master`): every FMU call goes through the `fmi` crate (rust-fmi), and the loop,
 //! the integrator and the event handling are written here, so that the agreement tests
 //! compare two masters that share no code.
@@ -27,7 +27,7 @@
 //!    indicators of the plant's Case 1 are constant; Case 2's sign switches are taken at
 //!    the communication point after them).
 //! 4. Closed loop: the controller steps `fmi2DoStep(t_i, h)`, then the Gauss-Seidel
-//!    exchange of `fmu_host::wiring`: the plant's `q`, `nu1`, `nu2`, `delta` at `t_{i+1}`
+//!    exchange of `crate::wiring`: the plant's `q`, `nu1`, `nu2`, `delta` at `t_{i+1}`
 //!    to the controller, then its `delta_dot_cmd` to the plant.
 //!
 //! Initialization: parameters, `fmi2EnterInitializationMode` of both, the exchange,
@@ -36,12 +36,12 @@
 
 use std::collections::BTreeMap;
 
+use crate::sim::{Fmu, time_at};
 use fmi::EventFlags;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS, InstanceME, ModelExchange};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
-use fmu_host::sim::{Fmu, time_at};
 
-/// Plant outputs wired to the controller inputs of the same names (`fmu_host::wiring`).
+/// Plant outputs wired to the controller inputs of the same names (`crate::wiring`).
 pub const PLANT_TO_CONTROLLER: [&str; 14] = [
     "q[1]", "q[2]", "q[3]", "q[4]", "nu1[1]", "nu1[2]", "nu1[3]", "nu2[1]", "nu2[2]", "nu2[3]", "delta[1]", "delta[2]",
     "delta[3]", "delta[4]",
@@ -121,7 +121,7 @@ pub struct Options {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Recording {
     /// The rows, as `cross_master` records them (`Deref` gives their fields and methods).
-    pub table: fmu_host::sim::Recording,
+    pub table: crate::sim::Recording,
     /// Event iterations after Initialization Mode (always 1).
     pub initial_event_iterations: usize,
     /// Events handled at communication points after t = 0 (indicator sign changes,
@@ -137,7 +137,7 @@ pub struct Recording {
 }
 
 impl std::ops::Deref for Recording {
-    type Target = fmu_host::sim::Recording;
+    type Target = crate::sim::Recording;
     fn deref(&self) -> &Self::Target {
         &self.table
     }
@@ -380,7 +380,7 @@ pub fn run(plant_fmu: &Fmu, drive: Drive<'_>, opts: &Options) -> Result<Recordin
     let cv: Vec<u32> = rec_c.iter().map(|r| r.1).collect();
     let (mut pb, mut cb) = (vec![0.0; pv.len()], vec![0.0; cv.len()]);
     let mut rec = Recording {
-        table: fmu_host::sim::Recording { columns: opts.columns.clone(), times: Vec::new(), rows: Vec::new() },
+        table: crate::sim::Recording { columns: opts.columns.clone(), times: Vec::new(), rows: Vec::new() },
         initial_event_iterations: 1,
         events: 0,
         new_discrete_states_calls: 0,

@@ -1,8 +1,8 @@
 //! A fixed-step co-simulation master for the closed loop of the two packaged FMUs, on the
 //! `fmi` crate: the Rust master of the cross-tool regression (`docs/CROSS-TOOL.md`).
 //!
-//! Shared by the `cross_master` binary (run by `scripts/cross_check.py`) and by
-//! `host/tests/cross_master.rs` (which includes this file with `#[path]`).
+//! Used by the `cross_master` binary (run by `scripts/cross_check.py`), by
+//! `host/tests/cross_master.rs` and by `tests/tests/fmi3_fmi_crate_master.rs`.
 //!
 //! Three exchange schemes, each the one of another master, so that each pair can be
 //! compared bit for bit:
@@ -22,7 +22,7 @@
 //! controller's command, and once more after both left Initialization Mode.
 //!
 //! Both FMI editions, through one loop ([`run_sides`]) and one adapter per edition
-//! ([`Slave`]: [`Side`] on `fmi::fmi2`, [`Side3`] on `fmi::fmi3` via `fmu_host::sim3`),
+//! ([`Slave`]: [`Side`] on `fmi::fmi2`, [`Side3`] on `fmi::fmi3` via `crate::sim3`),
 //! plant and controller each of either edition ([`run_editions`]). Names are the FMI 2.0
 //! element names (`q[1]`); an FMI 3.0 array is read with one `fmi3GetFloat64` of all its
 //! values and written whole (`tests/tests/fmi3_fmi_crate_master.rs` compares the FMI 3.0
@@ -30,12 +30,12 @@
 
 use std::collections::BTreeMap;
 
+use crate::sim::{Fmu, time_at};
+use crate::sim3::{Access, Fmu3};
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
 use fmi::fmi3::instance::InstanceCS as InstanceCS3;
 use fmi::fmi3::{CoSimulation as _, Common as Common3, Fmi3Error, Fmi3Res, GetSet as _};
-use fmu_host::sim::{Fmu, time_at};
-use fmu_host::sim3::{Access, Fmu3};
 
 /// Plant outputs wired to the controller inputs of the same names (docs/SYSTEMS.md).
 pub const PLANT_TO_CONTROLLER: &[(&str, usize)] = &[("q", 4), ("nu1", 3), ("nu2", 3), ("delta", 4)];
@@ -342,7 +342,7 @@ pub struct Run<'a> {
 }
 
 /// The recorded rows (the one table type of both `fmi`-crate masters).
-pub use fmu_host::sim::Recording;
+pub use crate::sim::Recording;
 
 fn ok(what: &str, r: Result<Fmi2Res, Fmi2Error>) -> Result<(), String> {
     match r {
