@@ -51,6 +51,7 @@ mod export;
 mod export3;
 mod handle;
 mod logger;
+mod table3;
 mod types;
 mod types3;
 mod wrappers;
@@ -59,6 +60,7 @@ mod wrappers3;
 pub use handle::quiet_panics;
 #[cfg(test)]
 pub(crate) use handle::{component_of, instance_of};
+pub use table3::*;
 pub use types::*;
 pub use types3::*;
 pub use wrappers::*;
