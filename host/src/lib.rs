@@ -40,6 +40,8 @@
 //!   crate (the `me_master` binary, `host/tests/me_agreement.rs`);
 //! - [`recording`]: a recording `fmi2CallbackLogger` (C, see `src/c/`) and a capture of the
 //!   `fmi` crate's own logger;
+//! - [`doc_section`]: a generated section of a document, checked or rewritten by the test
+//!   that generates it;
 //! - [`md`]: the variables of a model description with every attribute (min, max, ...),
 //!   for tests that loop over them;
 //! - [`fmu_state`]: the FMU-state suite of a model (save/restore, serialization, refused
@@ -61,6 +63,7 @@
 pub mod campaign;
 pub mod closed_loop;
 pub mod cross_master;
+pub mod doc_section;
 pub mod fmu_state;
 pub mod linearize;
 pub mod md;

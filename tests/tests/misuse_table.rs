@@ -3522,28 +3522,12 @@ fn render_doc() -> String {
 
 #[test]
 fn doc_table_is_generated_from_the_test_table() {
-    let path = fmu_host::paths::workspace_root().join("docs").join("RELIABILITY.md");
-    let generated = render_doc();
-    let text = std::fs::read_to_string(&path).unwrap_or_default();
-    let current = match (text.find(BEGIN), text.find(END)) {
-        (Some(a), Some(b)) if a < b => Some((a, b + END.len() + 1)),
-        _ => None,
-    };
-    let up_to_date = current.is_some_and(|(a, b)| text.get(a..b) == Some(generated.as_str()));
-    if up_to_date {
-        return;
-    }
-    if std::env::var_os("UPDATE_RELIABILITY_DOC").is_some() {
-        let new = match current {
-            Some((a, b)) => format!("{}{generated}{}", &text[..a], &text[b.min(text.len())..]),
-            None => format!("{text}\n{generated}"),
-        };
-        std::fs::write(&path, new).expect("write docs/RELIABILITY.md");
-        return;
-    }
-    panic!(
-        "{} is out of date with the misuse table of tests/tests/misuse_table.rs; regenerate it with\n\n    \
-         UPDATE_RELIABILITY_DOC=1 cargo test -p integration-tests --release --test misuse_table doc_table\n",
-        path.display()
+    fmu_host::doc_section::check_or_update(
+        &fmu_host::paths::workspace_root().join("docs").join("RELIABILITY.md"),
+        BEGIN,
+        END,
+        &render_doc(),
+        "the misuse table of tests/tests/misuse_table.rs",
+        "cargo test -p integration-tests --release --test misuse_table doc_table",
     );
 }
