@@ -303,7 +303,7 @@ pub fn mingw_gcc(cargo_target: &str) -> String {
 /// in `<target>/<triple>/release/deps/rustcXXXXXX/`, the others from mingw-w64's import
 /// libraries under `/usr`: the DLL listed api-ms-win-core-synch first when the target
 /// directory's path sorted before `/usr` (`/tmp/...`, `/home/...`) and last when it sorted
-/// after (`/work/...`), and every call through the import address table moved with it.
+/// after (`/var/...`), and every call through the import address table moved with it.
 /// Named relatively, the rlib's path sorts after every absolute path wherever the
 /// checkout is. (rustc passes no response file on Linux unless the command line is too
 /// long for the kernel; the wrapper refuses one rather than link another order.)
